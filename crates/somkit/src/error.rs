@@ -1,0 +1,148 @@
+//! The error type of the SOM library.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when building, training, using, saving or loading a map.
+///
+/// Parameter errors are reported when a configuration is checked, before any work starts;
+/// data errors name the offending row and column.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SomError {
+    /// The data holds no samples.
+    #[error("the data is empty: at least one sample is needed")]
+    EmptyData,
+    /// A sample has dimension zero.
+    #[error("the samples have dimension 0: at least one feature is needed")]
+    ZeroDimension,
+    /// The flat buffer length is not a multiple of the dimension.
+    #[error("the buffer holds {len} values, which is not a multiple of the dimension {dim}")]
+    RaggedData {
+        /// Number of values in the buffer.
+        len: usize,
+        /// The dimension that was asked for.
+        dim: usize,
+    },
+    /// Two things that must share a dimension do not.
+    #[error("dimension mismatch: {what} has dimension {found}, expected {expected}")]
+    DimensionMismatch {
+        /// What was being compared (for example "data" or "initial codebook").
+        what: &'static str,
+        /// The dimension that was expected.
+        expected: usize,
+        /// The dimension that was found.
+        found: usize,
+    },
+    /// A value is NaN and missing values are not allowed.
+    #[error("missing value (NaN) at row {row}, column {col}; allow missing values explicitly to skip them")]
+    MissingValue {
+        /// Row (sample) index.
+        row: usize,
+        /// Column (feature) index.
+        col: usize,
+    },
+    /// A value is infinite.
+    #[error("infinite value at row {row}, column {col}")]
+    InfiniteValue {
+        /// Row (sample) index.
+        row: usize,
+        /// Column (feature) index.
+        col: usize,
+    },
+    /// A sample has every component missing.
+    #[error("row {row} has every component missing")]
+    AllMissing {
+        /// Row (sample) index.
+        row: usize,
+    },
+    /// A map needs at least one row and one column.
+    #[error("the map size {rows} x {cols} is invalid: rows and columns must be at least 1")]
+    ZeroSizedMap {
+        /// Requested rows.
+        rows: usize,
+        /// Requested columns.
+        cols: usize,
+    },
+    /// The map is too large to hold in memory.
+    #[error("a {rows} x {cols} map of dimension {dim} needs {bytes} bytes, more than the limit of {limit} bytes")]
+    MapTooLarge {
+        /// Requested rows.
+        rows: usize,
+        /// Requested columns.
+        cols: usize,
+        /// Dimension of each codebook vector.
+        dim: usize,
+        /// Bytes the codebook would take.
+        bytes: u128,
+        /// The limit in bytes.
+        limit: u128,
+    },
+    /// A toroidal hexagonal grid needs an even number of rows to wrap consistently.
+    #[error("a toroidal hexagonal grid needs an even number of rows (got {rows})")]
+    OddHexTorus {
+        /// Requested rows.
+        rows: usize,
+    },
+    /// A parameter is outside its allowed range.
+    #[error("invalid parameter {name} = {value}: {reason}")]
+    InvalidParameter {
+        /// Parameter name.
+        name: &'static str,
+        /// The value given, as text.
+        value: String,
+        /// What is allowed.
+        reason: &'static str,
+    },
+    /// Labels do not match the data.
+    #[error("got {labels} labels for {samples} samples")]
+    LabelCountMismatch {
+        /// Number of labels.
+        labels: usize,
+        /// Number of samples.
+        samples: usize,
+    },
+    /// A map has no labelled unit, so it cannot classify.
+    #[error("no unit of the map carries a label: train label votes before classifying")]
+    NoLabels,
+    /// A model file could not be read or written.
+    #[error("model I/O error: {0}")]
+    Io(String),
+    /// A model file is malformed.
+    #[error("malformed model file: {0}")]
+    MalformedModel(String),
+    /// A model file was written by an unsupported format version.
+    #[error("unsupported model format version {found} (this build reads version {supported})")]
+    UnsupportedVersion {
+        /// The version in the file.
+        found: u32,
+        /// The version this build reads.
+        supported: u32,
+    },
+    /// A model file's checksum does not match its contents.
+    #[error("model checksum mismatch: stored {stored:#010x}, computed {computed:#010x} (the file is corrupted)")]
+    ChecksumMismatch {
+        /// Checksum stored in the file.
+        stored: u32,
+        /// Checksum of the contents read.
+        computed: u32,
+    },
+    /// Training was stopped by an observer.
+    #[error("training was interrupted after epoch {epoch}")]
+    Interrupted {
+        /// The last completed epoch (1-based).
+        epoch: usize,
+    },
+}
+
+impl SomError {
+    /// Shorthand for [`SomError::InvalidParameter`].
+    pub(crate) fn param(name: &'static str, value: impl ToString, reason: &'static str) -> Self {
+        SomError::InvalidParameter {
+            name,
+            value: value.to_string(),
+            reason,
+        }
+    }
+}
+
+/// Result type of the SOM library.
+pub type Result<T, E = SomError> = std::result::Result<T, E>;
