@@ -118,7 +118,8 @@ pub(crate) fn search(
     out
 }
 
-/// Reference search: every distance computed in f64 straight from the definition.
+/// Reference search: every distance computed in f64 straight from the definition
+/// (missing components skipped and the sum rescaled).
 /// Slow; used by tests to check the fast paths.
 #[cfg(test)]
 pub(crate) fn search_naive(
@@ -128,22 +129,29 @@ pub(crate) fn search_naive(
 ) -> Vec<(usize, f64)> {
     (0..data.len())
         .map(|i| {
-            let x = data.row(i);
+            let row = data.row(i);
+            let observed: Vec<usize> = (0..row.len()).filter(|&c| !row[c].is_nan()).collect();
+            let x: Vec<f32> = observed.iter().map(|&c| row[c]).collect();
+            let scale = row.len() as f64 / x.len() as f64;
             let mut best = (0usize, f64::INFINITY);
             for k in 0..codebook.units() {
-                let w = codebook.unit(k);
+                let w: Vec<f32> = observed.iter().map(|&c| codebook.unit(k)[c]).collect();
+                let w = &w;
                 let d = match metric {
                     VectorDistance::Euclidean => x
                         .iter()
                         .zip(w)
                         .map(|(a, b)| (*a as f64 - *b as f64).powi(2))
                         .sum::<f64>()
+                        .mul_add(scale, 0.0)
                         .sqrt(),
-                    VectorDistance::Manhattan => x
-                        .iter()
-                        .zip(w)
-                        .map(|(a, b)| (*a as f64 - *b as f64).abs())
-                        .sum(),
+                    VectorDistance::Manhattan => {
+                        x.iter()
+                            .zip(w)
+                            .map(|(a, b)| (*a as f64 - *b as f64).abs())
+                            .sum::<f64>()
+                            * scale
+                    }
                     VectorDistance::Chebyshev => x
                         .iter()
                         .zip(w)

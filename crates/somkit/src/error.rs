@@ -125,12 +125,6 @@ pub enum SomError {
         /// Checksum of the contents read.
         computed: u32,
     },
-    /// Training was stopped by an observer.
-    #[error("training was interrupted after epoch {epoch}")]
-    Interrupted {
-        /// The last completed epoch (1-based).
-        epoch: usize,
-    },
 }
 
 impl SomError {

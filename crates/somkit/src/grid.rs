@@ -209,7 +209,9 @@ impl Grid {
             return;
         }
         let (rc, cc) = self.coords(centre);
-        let r2 = radius * radius;
+        // A hair of slack so that a radius computed as a square root (the diameter, say)
+        // still reaches the unit it came from; callers' weights decide the exact edge.
+        let r2 = radius * radius * (1.0 + 1e-12) + 1e-12;
         let row_step = match self.topology {
             Topology::Rectangular => 1.0,
             Topology::Hexagonal => HEX_ROW_HEIGHT_SQ.sqrt(),
@@ -414,12 +416,20 @@ mod tests {
                     });
                     got.sort_unstable();
                     let want: Vec<usize> = (0..grid.len())
-                        .filter(|&j| grid.squared_distance(centre, j) <= radius * radius)
+                        .filter(|&j| grid.squared_distance(centre, j) <= radius * radius + 1e-9)
                         .collect();
                     assert_eq!(got, want, "{grid:?} centre {centre} radius {radius}");
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_diameter_reaches_every_unit() {
+        let g = Grid::rectangular(4, 6).unwrap().into_toroidal().unwrap();
+        let mut count = 0;
+        g.for_each_within(0, g.diameter(), |_, _| count += 1);
+        assert_eq!(count, g.len());
     }
 
     #[test]

@@ -70,7 +70,16 @@ pub(crate) fn pull_towards(w: &mut [f32], x: &[f32], s: f32) {
     }
 }
 
-/// w ← w + s·(x − w) on the components where x is not NaN; returns ‖w‖² afterwards.
+/// acc ← acc + s·x.
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
+pub(crate) fn add_scaled(acc: &mut [f32], x: &[f32], s: f32) {
+    debug_assert_eq!(acc.len(), x.len());
+    for (a, xi) in acc.iter_mut().zip(x) {
+        *a += s * xi;
+    }
+}
+
+/// w ← w + s·(x − w) on the components where x is not NaN.
 pub(crate) fn pull_towards_observed(w: &mut [f32], x: &[f32], s: f32) {
     for (wi, xi) in w.iter_mut().zip(x) {
         if !xi.is_nan() {

@@ -9,10 +9,15 @@ pub mod data;
 pub mod distance;
 pub mod error;
 pub mod grid;
+pub mod init;
 mod kernels;
+pub mod labels;
 mod matmul;
+pub mod metrics;
 pub mod neighbourhood;
 pub mod schedule;
+pub mod som;
+pub mod train;
 
 pub use bmu::Bmu;
 pub use data::{MissingPolicy, Samples};
@@ -21,3 +26,10 @@ pub use error::{Result, SomError};
 pub use grid::{Grid, Topology};
 pub use neighbourhood::{Kernel, Neighbourhood};
 pub use schedule::Schedule;
+pub use init::Init;
+pub use labels::LabelVotes;
+pub use metrics::Quality;
+pub use som::Som;
+pub use train::{
+    EpochReport, Mode, Observer, Order, Record, TimeUnit, TrainConfig, TrainReport, Trainer,
+};

@@ -113,6 +113,59 @@ pub(crate) fn a_b(
     }
 }
 
+/// C ← Aᵀ·B, with A `k × m` (row stride `lda`), B `k × n` (row stride `ldb`) and C `m × n`
+/// (row stride `ldc`), all row-major.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn at_b(
+    m: usize,
+    n: usize,
+    k: usize,
+    a: &[f32],
+    lda: usize,
+    b: &[f32],
+    ldb: usize,
+    c: &mut [f32],
+    ldc: usize,
+) {
+    if m == 0 || n == 0 {
+        return;
+    }
+    assert!(m <= lda && n <= ldb && n <= ldc);
+    assert!(k == 0 || a.len() >= (k - 1) * lda + m);
+    assert!(k == 0 || b.len() >= (k - 1) * ldb + n);
+    assert!(c.len() >= (m - 1) * ldc + n);
+    if k == 0 {
+        for row in c.chunks_mut(ldc).take(m) {
+            row[..n].fill(0.0);
+        }
+        return;
+    }
+    // SAFETY: as in `a_bt`; A is read through its transpose (row stride 1, column stride lda).
+    unsafe {
+        gemm::gemm(
+            m,
+            n,
+            k,
+            c.as_mut_ptr(),
+            1,
+            ldc as isize,
+            false,
+            a.as_ptr(),
+            lda as isize,
+            1,
+            b.as_ptr(),
+            1,
+            ldb as isize,
+            0.0,
+            1.0,
+            false,
+            false,
+            false,
+            Parallelism::None,
+        );
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -132,11 +185,21 @@ mod tests {
         }
         let mut c2 = vec![f32::NAN; m * n];
         a_b(m, n, k, &a, k, &b, n, &mut c2, n);
+        // A is m x k; its transpose stored row-major is k x m.
+        let mut at = vec![0f32; k * m];
+        for i in 0..m {
+            for p in 0..k {
+                at[p * m + i] = a[i * k + p];
+            }
+        }
+        let mut c3 = vec![f32::NAN; m * n];
+        at_b(m, n, k, &at, m, &b, n, &mut c3, n);
         for i in 0..m {
             for j in 0..n {
                 let want: f32 = (0..k).map(|p| a[i * k + p] * bt[j * k + p]).sum();
                 assert_eq!(c[i * n + j], want);
                 assert_eq!(c2[i * n + j], want);
+                assert_eq!(c3[i * n + j], want);
             }
         }
     }

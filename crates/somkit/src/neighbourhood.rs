@@ -114,6 +114,49 @@ impl Neighbourhood {
     }
 }
 
+/// Neighbourhood weights for one σ, looked up by squared grid distance.
+///
+/// On every grid of the library 4·d² is an integer (rectangular: dr² + dc²; hexagonal:
+/// ¾·dr² + dc² with dc a multiple of ½), so a table indexed by 4·d² replaces an `exp` per
+/// unit with a load. Very large maps, whose table would be too big, evaluate directly.
+#[derive(Debug, Clone)]
+pub(crate) struct WeightTable {
+    neighbourhood: Neighbourhood,
+    sigma: f64,
+    table: Vec<f32>,
+}
+
+/// Largest table kept (entries).
+const MAX_TABLE: usize = 1 << 20;
+
+impl WeightTable {
+    /// Weights for every squared distance up to `max_d2`.
+    pub(crate) fn new(neighbourhood: Neighbourhood, sigma: f64, max_d2: f64) -> Self {
+        let len = (4.0 * max_d2).round() + 1.0;
+        let table = if len <= MAX_TABLE as f64 {
+            (0..len as usize)
+                .map(|q| neighbourhood.weight_sq(q as f64 / 4.0, sigma) as f32)
+                .collect()
+        } else {
+            Vec::new()
+        };
+        WeightTable {
+            neighbourhood,
+            sigma,
+            table,
+        }
+    }
+
+    /// h for squared grid distance `d2`.
+    #[inline]
+    pub(crate) fn weight_sq(&self, d2: f64) -> f32 {
+        match self.table.get((4.0 * d2).round() as usize) {
+            Some(&h) => h,
+            None => self.neighbourhood.weight_sq(d2, self.sigma) as f32,
+        }
+    }
+}
+
 impl Default for Neighbourhood {
     /// A gaussian without cut-off.
     fn default() -> Self {
@@ -153,6 +196,16 @@ mod tests {
             let r = h.support_radius(1.5);
             assert_eq!(h.weight(r + 1e-9, 1.5), 0.0, "{k:?}");
             assert!(r <= 2.5 * 1.5);
+        }
+    }
+
+    #[test]
+    fn table_matches_direct_evaluation() {
+        let h = Neighbourhood::new(Kernel::MexicanHat);
+        let t = WeightTable::new(h, 1.7, 50.0);
+        for q in 0..200 {
+            let d2 = q as f64 / 4.0;
+            assert_eq!(t.weight_sq(d2), h.weight_sq(d2, 1.7) as f32);
         }
     }
 

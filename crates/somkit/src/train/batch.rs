@@ -1,0 +1,228 @@
+//! One epoch of Kohonen's batch map.
+//!
+//! The best-matching units of all samples give, per unit j, the sum Sⱼ of the samples it
+//! won and their count nⱼ. Every unit then becomes wₖ = Σⱼ h(k, j)·Sⱼ / Σⱼ h(k, j)·nⱼ.
+//! Only units that won a sample contribute, and two ways compute the sums:
+//!
+//! * **gather** — for each unit, visit the winning units inside the neighbourhood's
+//!   support on the grid; best when the support is small;
+//! * **dense** — one matrix product of the weights H (units × winners) with [S | n]; best
+//!   when the support covers a good part of the map.
+//!
+//! The choice follows an estimate of the work of each, and both give the same map up to
+//! rounding. With missing values the counts are kept per component, so that a missing
+//! component neither adds to the sum nor to the count. A unit whose denominator is not
+//! positive (no data within reach, or a mexican hat's negative lobe) keeps its weights.
+
+use rayon::prelude::*;
+
+use crate::bmu;
+use crate::data::Samples;
+use crate::grid::{Grid, Topology};
+use crate::matmul;
+use crate::neighbourhood::{Neighbourhood, WeightTable};
+use crate::som::Som;
+
+/// Rows of H per dense product (one rayon task each).
+const DENSE_ROW_BLOCK: usize = 64;
+/// A GEMM does this many times more flops per second than the gather loop.
+const GEMM_ADVANTAGE: f64 = 8.0;
+
+/// Sums and counts of the samples each unit won.
+pub(crate) struct UnitSums {
+    /// Units that won at least one sample, increasing.
+    pub won: Vec<usize>,
+    /// Per won unit: Σx (dim values), row-major, f32 from f64 sums.
+    pub sums: Vec<f32>,
+    /// Per won unit: the count (1 column) or per-component counts (dim columns).
+    pub counts: Vec<f32>,
+    /// Columns of `counts`: 1, or dim with missing values.
+    pub count_cols: usize,
+}
+
+/// Best-matching units of all samples, grouped into per-unit sums.
+pub(crate) fn unit_sums(som: &Som, data: &Samples) -> UnitSums {
+    let dim = som.dim();
+    let units = som.units();
+    let best = bmu::search(data, som.codebook_ref(), som.distance());
+    // Counting sort of the samples by winner keeps the summation order fixed.
+    let mut starts = vec![0usize; units + 1];
+    for b in &best {
+        starts[b.first as usize + 1] += 1;
+    }
+    for k in 0..units {
+        starts[k + 1] += starts[k];
+    }
+    let mut fill = starts.clone();
+    let mut by_unit = vec![0usize; best.len()];
+    for (i, b) in best.iter().enumerate() {
+        let k = b.first as usize;
+        by_unit[fill[k]] = i;
+        fill[k] += 1;
+    }
+    let won: Vec<usize> = (0..units).filter(|&k| starts[k + 1] > starts[k]).collect();
+    let with_missing = data.has_missing();
+    let count_cols = if with_missing { dim } else { 1 };
+    let per_unit: Vec<(Vec<f32>, Vec<f32>)> = won
+        .par_iter()
+        .map(|&k| {
+            let mut sum = vec![0f64; dim];
+            let mut count = vec![0f64; count_cols];
+            for &i in &by_unit[starts[k]..starts[k + 1]] {
+                let x = data.row(i);
+                if with_missing {
+                    for c in 0..dim {
+                        if !x[c].is_nan() {
+                            sum[c] += x[c] as f64;
+                            count[c] += 1.0;
+                        }
+                    }
+                } else {
+                    for (s, v) in sum.iter_mut().zip(x) {
+                        *s += *v as f64;
+                    }
+                    count[0] += 1.0;
+                }
+            }
+            (
+                sum.into_iter().map(|v| v as f32).collect(),
+                count.into_iter().map(|v| v as f32).collect(),
+            )
+        })
+        .collect();
+    let mut sums = Vec::with_capacity(won.len() * dim);
+    let mut counts = Vec::with_capacity(won.len() * count_cols);
+    for (s, c) in per_unit {
+        sums.extend_from_slice(&s);
+        counts.extend_from_slice(&c);
+    }
+    UnitSums {
+        won,
+        sums,
+        counts,
+        count_cols,
+    }
+}
+
+/// Runs one batch epoch at radius `sigma`.
+pub(super) fn epoch(som: &mut Som, data: &Samples, neighbourhood: &Neighbourhood, sigma: f64) {
+    let sums = unit_sums(som, data);
+    let grid = *som.grid();
+    let diameter = grid.diameter();
+    let radius = neighbourhood.support_radius(sigma).min(diameter);
+    let table = WeightTable::new(*neighbourhood, sigma, diameter * diameter);
+    if dense_is_cheaper(&grid, radius, sums.won.len()) {
+        smooth_dense(som, &sums, &table);
+    } else {
+        smooth_gather(som, &sums, &table, radius);
+    }
+}
+
+fn dense_is_cheaper(grid: &Grid, radius: f64, won: usize) -> bool {
+    let cell_area = match grid.topology() {
+        Topology::Rectangular => 1.0,
+        Topology::Hexagonal => 0.75f64.sqrt(),
+    };
+    let units = grid.len() as f64;
+    let support = (std::f64::consts::PI * radius * radius / cell_area).min(units);
+    // gather: units × (support ∩ winners); dense: units × winners / GEMM_ADVANTAGE
+    let winner_share = won as f64 / units;
+    units * support * winner_share > units * won as f64 / GEMM_ADVANTAGE
+}
+
+/// New weights of unit `k` from numerator and denominator(s); keeps `w` where the
+/// denominator is not positive.
+fn apply(w: &mut [f32], num: &[f32], den: &[f32]) {
+    if den.len() == 1 {
+        if den[0] > 0.0 {
+            let inv = 1.0 / den[0];
+            for (wi, ni) in w.iter_mut().zip(num) {
+                *wi = ni * inv;
+            }
+        }
+    } else {
+        for ((wi, ni), di) in w.iter_mut().zip(num).zip(den) {
+            if *di > 0.0 {
+                *wi = ni / di;
+            }
+        }
+    }
+}
+
+fn smooth_gather(som: &mut Som, sums: &UnitSums, table: &WeightTable, radius: f64) {
+    let dim = som.dim();
+    let grid = *som.grid();
+    let cc = sums.count_cols;
+    let mut slot = vec![usize::MAX; grid.len()];
+    for (r, &j) in sums.won.iter().enumerate() {
+        slot[j] = r;
+    }
+    som.codebook_mut()
+        .par_chunks_mut(dim)
+        .enumerate()
+        .with_min_len(16)
+        .for_each(|(k, w)| {
+            let mut num = vec![0f32; dim];
+            let mut den = vec![0f32; cc];
+            grid.for_each_within(k, radius, |j, d2| {
+                let r = slot[j];
+                if r == usize::MAX {
+                    return;
+                }
+                let h = table.weight_sq(d2);
+                if h == 0.0 {
+                    return;
+                }
+                crate::kernels::add_scaled(&mut num, &sums.sums[r * dim..(r + 1) * dim], h);
+                crate::kernels::add_scaled(&mut den, &sums.counts[r * cc..(r + 1) * cc], h);
+            });
+            apply(w, &num, &den);
+        });
+}
+
+fn smooth_dense(som: &mut Som, sums: &UnitSums, table: &WeightTable) {
+    let dim = som.dim();
+    let grid = *som.grid();
+    let cc = sums.count_cols;
+    let won = sums.won.len();
+    // B = [S | n]: winners × (dim + count columns).
+    let cols = dim + cc;
+    let mut b = vec![0f32; won * cols];
+    for r in 0..won {
+        b[r * cols..r * cols + dim].copy_from_slice(&sums.sums[r * dim..(r + 1) * dim]);
+        b[r * cols + dim..(r + 1) * cols].copy_from_slice(&sums.counts[r * cc..(r + 1) * cc]);
+    }
+    som.codebook_mut()
+        .par_chunks_mut(dim * DENSE_ROW_BLOCK)
+        .enumerate()
+        .for_each(|(block, out)| {
+            let first = block * DENSE_ROW_BLOCK;
+            let rows = out.len() / dim;
+            let mut h = vec![0f32; rows * won];
+            for i in 0..rows {
+                for (r, &j) in sums.won.iter().enumerate() {
+                    h[i * won + r] = table.weight_sq(grid.squared_distance(first + i, j));
+                }
+            }
+            let mut c = vec![0f32; rows * cols];
+            matmul::a_b(rows, cols, won, &h, won, &b, cols, &mut c, cols);
+            for i in 0..rows {
+                let row = &c[i * cols..(i + 1) * cols];
+                apply(&mut out[i * dim..(i + 1) * dim], &row[..dim], &row[dim..]);
+            }
+        });
+}
+
+#[cfg(test)]
+pub(crate) fn smooth_with(som: &mut Som, data: &Samples, neighbourhood: &Neighbourhood, sigma: f64, dense: bool) {
+    let sums = unit_sums(som, data);
+    let grid = *som.grid();
+    let diameter = grid.diameter();
+    let radius = neighbourhood.support_radius(sigma).min(diameter);
+    let table = WeightTable::new(*neighbourhood, sigma, diameter * diameter);
+    if dense {
+        smooth_dense(som, &sums, &table);
+    } else {
+        smooth_gather(som, &sums, &table, radius);
+    }
+}

@@ -1,0 +1,112 @@
+//! One epoch of online training.
+//!
+//! For every sample: find the best-matching unit, then pull every unit inside the
+//! neighbourhood's support towards the sample. Small supports are visited directly on the
+//! grid; large ones update the codebook in parallel, one unit per task, so the result does
+//! not depend on the number of threads.
+
+use rand::seq::SliceRandom;
+use rayon::prelude::*;
+
+use super::{Order, Trainer, MIN_SIGMA};
+use crate::bmu::best_unit;
+use crate::data::Samples;
+use crate::kernels;
+use crate::neighbourhood::WeightTable;
+use crate::som::Som;
+
+/// Units × dimension per update above which the update runs in parallel.
+const PARALLEL_UPDATE_WORK: usize = 1 << 16;
+/// Progress is reported every this many samples.
+const PROGRESS_EVERY: usize = 1024;
+
+/// Runs one epoch; returns the learning rate and σ of its last step.
+pub(super) fn epoch(
+    trainer: &Trainer,
+    som: &mut Som,
+    data: &Samples,
+    epoch: usize,
+    progress: &mut dyn FnMut(u64),
+) -> (f64, f64) {
+    let config = &trainer.config;
+    let n = data.len();
+    let dim = som.dim();
+    let grid = *som.grid();
+    let metric = som.distance();
+    let mut order: Vec<usize> = (0..n).collect();
+    if config.order == Order::Shuffled {
+        order.shuffle(&mut trainer.epoch_rng(epoch));
+    }
+    let mut missing = vec![false; n];
+    for &i in data.missing_rows() {
+        missing[i] = true;
+    }
+    let diameter = grid.diameter();
+    let max_d2 = diameter * diameter;
+    let mut weights = vec![0f32; grid.len()];
+    let mut touched: Vec<usize> = Vec::new();
+    let (mut lr, mut sigma) = (0.0, 0.0);
+    let mut table_sigma = f64::NAN;
+    let mut table = WeightTable::new(config.neighbourhood, 1.0, 0.0);
+    for (step, &i) in order.iter().enumerate() {
+        let (t, total) = trainer.time(epoch, step, n);
+        lr = config.learning_rate.value(t, total);
+        sigma = trainer.radius().value(t, total).max(MIN_SIGMA);
+        if sigma != table_sigma {
+            table = WeightTable::new(config.neighbourhood, sigma, max_d2);
+            table_sigma = sigma;
+        }
+        let x = data.row(i);
+        let (winner, _) = best_unit(x, som.codebook_ref(), metric, missing[i]);
+        let radius = config.neighbourhood.support_radius(sigma).min(diameter);
+        let codebook = som.codebook_mut();
+        // Collect the support's weights first; visiting the grid costs no D.
+        touched.clear();
+        grid.for_each_within(winner, radius, |k, d2| {
+            let h = table.weight_sq(d2);
+            if h != 0.0 {
+                weights[k] = h;
+                touched.push(k);
+            }
+        });
+        let alpha = lr as f32;
+        if touched.len() * dim >= PARALLEL_UPDATE_WORK {
+            let weights = &weights;
+            codebook
+                .par_chunks_mut(dim)
+                .enumerate()
+                .with_min_len((PARALLEL_UPDATE_WORK / 4 / dim).max(1))
+                .for_each(|(k, w)| {
+                    let h = weights[k];
+                    if h != 0.0 {
+                        pull(w, x, alpha * h, missing[i]);
+                    }
+                });
+        } else {
+            for &k in &touched {
+                pull(
+                    &mut codebook[k * dim..(k + 1) * dim],
+                    x,
+                    alpha * weights[k],
+                    missing[i],
+                );
+            }
+        }
+        for &k in &touched {
+            weights[k] = 0.0;
+        }
+        if (step + 1) % PROGRESS_EVERY == 0 || step + 1 == n {
+            progress((step + 1) as u64);
+        }
+    }
+    (lr, sigma)
+}
+
+#[inline]
+fn pull(w: &mut [f32], x: &[f32], s: f32, missing: bool) {
+    if missing {
+        kernels::pull_towards_observed(w, x, s);
+    } else {
+        kernels::pull_towards(w, x, s);
+    }
+}
