@@ -1,0 +1,10 @@
+//! Integration tests of the loaders, in one test binary.
+
+mod common;
+mod csv;
+mod dataset;
+mod format;
+mod idx;
+mod mnist;
+mod npy;
+mod roundtrip;
