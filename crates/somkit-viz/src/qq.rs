@@ -1,0 +1,197 @@
+//! Quantile-quantile plots: theoretical against sample quantiles, with a reference line.
+
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::axes::{finite_range, padded, y_label_width};
+use crate::error::{Result, VizError};
+use crate::output::{render, Scene};
+use crate::palette::{self, INK};
+use crate::text::{draw_title, font, label_size, tick_formatter, title_size};
+use crate::validate;
+
+/// The straight line drawn for comparison on a QQ plot.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum ReferenceLine {
+    /// Through the first and third quartiles of both sets (R's `qqline`; the default).
+    /// Falls back to the identity when the theoretical quartiles coincide.
+    #[default]
+    Quartiles,
+    /// The line y = x.
+    Identity,
+    /// The line y = intercept + slope · x.
+    Line {
+        /// Value at x = 0.
+        intercept: f64,
+        /// Rise per unit of x.
+        slope: f64,
+    },
+    /// No line.
+    None,
+}
+
+/// Options of [`draw_qq`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct QqOptions {
+    /// Title above the chart; empty for none.
+    pub title: String,
+    /// Caption of the x axis.
+    pub x_label: String,
+    /// Caption of the y axis.
+    pub y_label: String,
+    /// Picture size in pixels (width, height).
+    pub size: (u32, u32),
+    /// The comparison line.
+    pub reference: ReferenceLine,
+}
+
+impl Default for QqOptions {
+    fn default() -> Self {
+        QqOptions {
+            title: String::new(),
+            x_label: "theoretical quantiles".into(),
+            y_label: "sample quantiles".into(),
+            size: (700, 700),
+            reference: ReferenceLine::Quartiles,
+        }
+    }
+}
+
+/// Draws the points (`theoretical[i]`, `sample[i]`) and the reference line.
+///
+/// Pairs with a non-finite value are skipped. Fails when the lengths differ, when no pair
+/// is finite, or when a given reference line is not finite.
+pub fn draw_qq(
+    path: impl AsRef<Path>,
+    theoretical: &[f64],
+    sample: &[f64],
+    options: &QqOptions,
+) -> Result<()> {
+    validate::length("sample", theoretical.len(), sample.len())?;
+    let points: Vec<(f64, f64)> = theoretical
+        .iter()
+        .zip(sample)
+        .map(|(&t, &s)| (t, s))
+        .filter(|(t, s)| t.is_finite() && s.is_finite())
+        .collect();
+    validate::non_empty("quantile pairs (finite)", points.len())?;
+    let line = match options.reference {
+        ReferenceLine::None => None,
+        ReferenceLine::Identity => Some((0.0, 1.0)),
+        ReferenceLine::Line { intercept, slope } => {
+            if !(intercept.is_finite() && slope.is_finite()) {
+                return Err(VizError::InvalidInput {
+                    what: "reference",
+                    reason: format!("intercept {intercept} and slope {slope} must be finite"),
+                });
+            }
+            Some((intercept, slope))
+        }
+        ReferenceLine::Quartiles => Some(quartile_line(&points)),
+    };
+    let scene = QqScene {
+        points,
+        line,
+        options,
+    };
+    render(path.as_ref(), options.size, &scene)
+}
+
+/// The `q` quantile of sorted values, by linear interpolation.
+fn quantile(sorted: &[f64], q: f64) -> f64 {
+    let pos = q * (sorted.len() - 1) as f64;
+    let i = pos.floor() as usize;
+    let j = (i + 1).min(sorted.len() - 1);
+    sorted[i] + (pos - i as f64) * (sorted[j] - sorted[i])
+}
+
+/// (intercept, slope) of the line through the quartile pairs.
+fn quartile_line(points: &[(f64, f64)]) -> (f64, f64) {
+    let mut t: Vec<f64> = points.iter().map(|p| p.0).collect();
+    let mut s: Vec<f64> = points.iter().map(|p| p.1).collect();
+    t.sort_by(f64::total_cmp);
+    s.sort_by(f64::total_cmp);
+    let (t1, t3) = (quantile(&t, 0.25), quantile(&t, 0.75));
+    let (s1, s3) = (quantile(&s, 0.25), quantile(&s, 0.75));
+    if t3 > t1 {
+        let slope = (s3 - s1) / (t3 - t1);
+        (s1 - slope * t1, slope)
+    } else {
+        (0.0, 1.0)
+    }
+}
+
+struct QqScene<'a> {
+    points: Vec<(f64, f64)>,
+    line: Option<(f64, f64)>,
+    options: &'a QqOptions,
+}
+
+impl Scene for QqScene<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
+        let o = self.options;
+        let body = draw_title(root, &o.title, title_size(o.size))?;
+        let text = label_size(o.size);
+        let xr = finite_range(self.points.iter().map(|p| p.0)).unwrap_or((0.0, 1.0));
+        let yr = finite_range(self.points.iter().map(|p| p.1)).unwrap_or((0.0, 1.0));
+        let (x0, x1) = padded(xr, 0.05);
+        let (y0, y1) = padded(yr, 0.05);
+        let x_fmt = tick_formatter(x0, x1, 8);
+        let y_fmt = tick_formatter(y0, y1, 8);
+        let samples = vec![y_fmt(&y0), y_fmt(&y1)];
+        let mut chart = ChartBuilder::on(&body)
+            .margin(((text * 0.8) as u32).max(8))
+            .margin_right((text * 1.6) as u32)
+            .x_label_area_size((text * 3.2) as u32)
+            .y_label_area_size(y_label_width(&body, &samples, text))
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        chart
+            .configure_mesh()
+            .x_desc(o.x_label.as_str())
+            .y_desc(o.y_label.as_str())
+            .x_labels(8)
+            .y_labels(8)
+            .x_label_formatter(&x_fmt)
+            .y_label_formatter(&y_fmt)
+            .label_style(font(text * 0.85).color(&INK))
+            .axis_desc_style(font(text).color(&INK))
+            .axis_style(INK)
+            .light_line_style(RGBColor(240, 240, 240))
+            .bold_line_style(RGBColor(220, 220, 220))
+            .draw()?;
+        if let Some((a, b)) = self.line {
+            // Clip the line to the plotting area by sampling it densely.
+            let n = 200;
+            let pts: Vec<(f64, f64)> = (0..=n)
+                .map(|i| {
+                    let x = x0 + (x1 - x0) * i as f64 / n as f64;
+                    (x, a + b * x)
+                })
+                .filter(|&(_, y)| y >= y0 && y <= y1)
+                .collect();
+            chart.draw_series(LineSeries::new(pts, palette::ROBOT.stroke_width(2)))?;
+        }
+        let r = if self.points.len() > 2000 { 2 } else { 3 };
+        chart.draw_series(
+            self.points
+                .iter()
+                .map(|&p| Circle::new(p, r, palette::series(0).mix(0.7).filled())),
+        )?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quartile_line_of_a_scaled_sample() {
+        let points: Vec<(f64, f64)> = (0..11).map(|i| (i as f64, 3.0 + 2.0 * i as f64)).collect();
+        let (a, b) = quartile_line(&points);
+        assert!((a - 3.0).abs() < 1e-12 && (b - 2.0).abs() < 1e-12);
+        assert_eq!(quartile_line(&[(1.0, 5.0)]), (0.0, 1.0));
+    }
+}
