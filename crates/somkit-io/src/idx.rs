@@ -143,14 +143,9 @@ impl IdxHeader {
             .unwrap_or(usize::MAX)
     }
 
-    /// Length of the header in bytes (in the decompressed stream).
-    pub fn len(&self) -> u64 {
+    /// Length of the header in bytes (in the decompressed stream): where the data starts.
+    pub fn byte_len(&self) -> u64 {
         4 + 4 * self.dims.len() as u64
-    }
-
-    /// Always false: a header holds at least the magic number.
-    pub fn is_empty(&self) -> bool {
-        false
     }
 }
 
@@ -466,7 +461,7 @@ fn read_rows<T>(
     let row_bytes = header.dim() as u64 * size;
     let expected = header.rows() as u64 * row_bytes;
     if let Some(available) = available {
-        let found = available - header.len();
+        let found = available - header.byte_len();
         if found < expected {
             return Err(LoadErrorKind::Truncated { expected, found });
         }
@@ -479,7 +474,7 @@ fn read_rows<T>(
     let wanted = range::resolve(rows, header.rows())?;
     let offset = wanted.start as u64 * row_bytes;
     let moved = source
-        .advance(header.len(), offset)
+        .advance(header.byte_len(), offset)
         .map_err(|e| stream_error(e, compressed, 0, expected))?;
     if moved < offset {
         return Err(LoadErrorKind::Truncated {

@@ -78,7 +78,7 @@ fn reads_headers_of_plain_and_gzip_files() {
     let zipped = idx::read_header(fixture("tiny-images-idx3-ubyte.gz")).unwrap();
     assert_eq!(plain.dtype, IdxType::U8);
     assert_eq!(plain.dims, [3, 2, 2]);
-    assert_eq!((plain.rows(), plain.dim(), plain.len()), (3, 4, 16));
+    assert_eq!((plain.rows(), plain.dim(), plain.byte_len()), (3, 4, 16));
     assert!(!plain.compressed && zipped.compressed);
     assert_eq!(zipped.dims, plain.dims);
 }

@@ -109,6 +109,46 @@ proptest! {
     }
 
     #[test]
+    fn loaders_never_panic_on_damaged_files(
+        which in 0usize..6,
+        edits in proptest::collection::vec((any::<usize>(), any::<u8>()), 0..5),
+        cut in proptest::option::of(any::<usize>()),
+        range in proptest::option::of((0usize..4, 0usize..4)),
+    ) {
+        let names = [
+            "f32_le_3x2.npy",
+            "f64_be_fortran_4x3.npy",
+            "tiny-images-idx3-ubyte",
+            "tiny-images-idx3-ubyte.gz",
+            "tiny-labels-idx1-ubyte.gz",
+            "tiny.csv",
+        ];
+        let mut bytes = std::fs::read(crate::common::fixture(names[which])).unwrap();
+        for (at, byte) in edits {
+            let at = at % bytes.len();
+            bytes[at] = byte;
+        }
+        if let Some(cut) = cut {
+            bytes.truncate(cut % (bytes.len() + 1));
+        }
+        let rows = range.map(|(a, b)| a.min(b)..a.max(b));
+        let mut csv_options = CsvOptions::new();
+        let mut npy_options = NpyOptions::new();
+        let mut idx_options = somkit_io::idx::IdxOptions::new();
+        if let Some(rows) = rows.clone() {
+            csv_options = csv_options.rows(rows.clone());
+            npy_options = npy_options.rows(rows.clone());
+            idx_options = idx_options.rows(rows);
+        }
+        let _ = csv::read_from(bytes.as_slice(), &csv_options.clone().label_index(0));
+        let _ = csv::read_from(bytes.as_slice(), &csv_options.label_name("name"));
+        let _ = npy::read_from(Cursor::new(&bytes), &npy_options);
+        let _ = somkit_io::idx::read_from(Cursor::new(&bytes), &idx_options.clone().scale_u8(true));
+        let _ = somkit_io::idx::read_labels_from(Cursor::new(&bytes), rows);
+        let _ = somkit_io::idx::read_header_from(Cursor::new(&bytes));
+    }
+
+    #[test]
     fn loaders_never_panic_on_arbitrary_bytes(bytes in proptest::collection::vec(any::<u8>(), 0..300)) {
         let _ = csv::read_from(bytes.as_slice(), &CsvOptions::new());
         let _ = npy::read_from(Cursor::new(&bytes), &NpyOptions::new());

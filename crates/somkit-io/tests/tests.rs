@@ -1,5 +1,6 @@
 //! Integration tests of the loaders, in one test binary.
 
+mod colors;
 mod common;
 mod csv;
 mod dataset;
