@@ -1,0 +1,150 @@
+//! The error type of the assignment crate.
+
+use thiserror::Error;
+
+/// Which set of points a coordinate belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// A robot's start position.
+    Robot,
+    /// A target's position.
+    Target,
+}
+
+impl std::fmt::Display for Role {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Role::Robot => "robot",
+            Role::Target => "target",
+        })
+    }
+}
+
+/// Everything that can go wrong when reading, checking or solving an assignment instance.
+///
+/// Instance errors are reported when the instance is built, parameter errors when a
+/// configuration is checked, both before any work starts.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum AssignError {
+    /// The instance has no robots.
+    #[error("the instance has no robots: at least one is needed")]
+    NoRobots,
+    /// The instance has no targets.
+    #[error("the instance has no targets: at least one is needed")]
+    NoTargets,
+    /// One target per robot with every target covered needs at least as many robots as targets.
+    #[error("{robots} robots cannot cover {targets} targets when each robot takes one target (K < M)")]
+    TooFewRobots {
+        /// Number of robots K.
+        robots: usize,
+        /// Number of targets M.
+        targets: usize,
+    },
+    /// The operation needs as many robots as targets.
+    #[error("this needs K = M, but there are {robots} robots and {targets} targets")]
+    NotSquare {
+        /// Number of robots K.
+        robots: usize,
+        /// Number of targets M.
+        targets: usize,
+    },
+    /// A coordinate is NaN or infinite.
+    #[error("{role} {index} has a non-finite coordinate ({x}, {y})")]
+    NonFiniteCoordinate {
+        /// Robot or target.
+        role: Role,
+        /// Index of the point.
+        index: usize,
+        /// Its x coordinate.
+        x: f64,
+        /// Its y coordinate.
+        y: f64,
+    },
+    /// The demand list does not have one entry per target.
+    #[error("{demands} demands were given for {targets} targets: one per target is needed")]
+    DemandCountMismatch {
+        /// Number of demands given.
+        demands: usize,
+        /// Number of targets.
+        targets: usize,
+    },
+    /// A target asks for no robot at all.
+    #[error("target {target} has demand 0: every demand must be at least 1")]
+    ZeroDemand {
+        /// Index of the target.
+        target: usize,
+    },
+    /// The demands add up to more robots than there are.
+    #[error("the demands add up to {total} robots but there are only {robots}")]
+    DemandsExceedRobots {
+        /// Sum of all demands.
+        total: u128,
+        /// Number of robots K.
+        robots: usize,
+    },
+    /// This operation does not support target demands.
+    #[error("{operation} does not support target demands; use an instance without demands")]
+    DemandsNotSupported {
+        /// What was asked.
+        operation: &'static str,
+    },
+    /// The text could not be read as an instance.
+    #[error("cannot parse the instance ({format}) at line {line}: {message}")]
+    Parse {
+        /// "JSON" or "CSV".
+        format: &'static str,
+        /// 1-based line number (0 when unknown).
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// A parameter is out of its allowed range.
+    #[error("invalid parameter {name} = {value}: {reason}")]
+    InvalidParameter {
+        /// The parameter's name.
+        name: &'static str,
+        /// Its value, as text.
+        value: String,
+        /// The allowed range or the reason.
+        reason: &'static str,
+    },
+    /// A cost matrix has the wrong shape.
+    #[error("invalid cost matrix shape: {rows} x {cols} with {len} values ({reason})")]
+    BadShape {
+        /// Rows asked for.
+        rows: usize,
+        /// Columns asked for.
+        cols: usize,
+        /// Values given.
+        len: usize,
+        /// What is wrong.
+        reason: &'static str,
+    },
+    /// A cost is NaN or infinite.
+    #[error("cost matrix entry ({row}, {col}) is not finite: {value}")]
+    NonFiniteCost {
+        /// Row index.
+        row: usize,
+        /// Column index.
+        col: usize,
+        /// The value.
+        value: f64,
+    },
+    /// An assignment does not fit the instance.
+    #[error("invalid assignment: {reason}")]
+    InvalidAssignment {
+        /// What is wrong.
+        reason: String,
+    },
+    /// The enumeration would visit more arrangements than the limit allows.
+    #[error("the enumeration has {count} arrangements, more than the limit {limit}; raise the limit to run it")]
+    TooManyArrangements {
+        /// Number of arrangements, as text (it may exceed u128).
+        count: String,
+        /// The limit in force.
+        limit: u128,
+    },
+}
+
+/// Shorthand for results of this crate.
+pub type Result<T> = std::result::Result<T, AssignError>;

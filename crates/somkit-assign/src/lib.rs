@@ -1,0 +1,44 @@
+//! # somkit-assign — multi-robot task assignment
+//!
+//! K robots and M targets in the plane; each robot takes one target and every target needs
+//! at least one robot (or n_j robots with demands). The cost is the total distance.
+//!
+//! - [`Instance`]: robots, targets, demands, JSON and CSV formats; [`generate`] makes
+//!   seeded random instances (uniform or clustered).
+//! - [`exact`]: the optimum by reduction to a linear assignment problem, solved with a
+//!   Jonker–Volgenant shortest-augmenting-path method in O(K³).
+//! - [`som`]: the K-neuron SOM of Zhu & Yang (2006) with recorded trajectories; every
+//!   outcome is feasible, and it says when a deterministic completion was needed.
+//! - [`random`]: a uniformly random arrangement and its expected cost.
+//! - [`enumerate`]: every arrangement, streamed in parallel with O(1) cost updates: exact
+//!   count M!·S(K, M), min, max, mean, standard deviation, histogram, ranks.
+//! - [`stats`]: Hoeffding's closed forms, z-scores, Anderson–Darling, QQ data.
+//! - [`compare`]: SOM against optimum and random over seeded instances.
+//!
+//! ```
+//! use somkit_assign::{exact, generate::Generator, som::{KNeuronParams, KNeuronSom}};
+//! let inst = Generator::new(7, 7).generate(11)?;
+//! let opt = exact::solve(&inst)?;
+//! let som = KNeuronSom::new(KNeuronParams::default())?.solve(&inst)?;
+//! assert!(som.assignment.is_feasible(&inst));
+//! assert!(som.cost >= opt.cost - 1e-12);
+//! # Ok::<(), somkit_assign::AssignError>(())
+//! ```
+#![deny(missing_docs)]
+
+pub mod assignment;
+pub mod compare;
+pub mod enumerate;
+pub mod error;
+pub mod exact;
+pub mod generate;
+pub mod instance;
+pub mod point;
+pub mod random;
+pub mod som;
+pub mod stats;
+
+pub use assignment::Assignment;
+pub use error::{AssignError, Result, Role};
+pub use instance::Instance;
+pub use point::Point;

@@ -1,0 +1,76 @@
+//! A point of the plane.
+
+use serde::{Deserialize, Serialize};
+
+/// A point (or vector) of the 2-D plane.
+///
+/// In JSON a point is written as a pair `[x, y]`.
+///
+/// ```
+/// use somkit_assign::Point;
+/// let d = Point::new(0.0, 0.0).distance(Point::new(3.0, 4.0));
+/// assert_eq!(d, 5.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(from = "[f64; 2]", into = "[f64; 2]")]
+pub struct Point {
+    /// Horizontal coordinate.
+    pub x: f64,
+    /// Vertical coordinate.
+    pub y: f64,
+}
+
+impl Point {
+    /// A point from its coordinates.
+    pub const fn new(x: f64, y: f64) -> Self {
+        Point { x, y }
+    }
+
+    /// Euclidean distance to another point.
+    #[inline]
+    pub fn distance(self, other: Point) -> f64 {
+        self.distance_squared(other).sqrt()
+    }
+
+    /// Squared Euclidean distance to another point.
+    #[inline]
+    pub fn distance_squared(self, other: Point) -> f64 {
+        let dx = self.x - other.x;
+        let dy = self.y - other.y;
+        dx * dx + dy * dy
+    }
+
+    /// Whether both coordinates are finite (neither NaN nor infinite).
+    pub fn is_finite(self) -> bool {
+        self.x.is_finite() && self.y.is_finite()
+    }
+}
+
+impl From<[f64; 2]> for Point {
+    fn from(p: [f64; 2]) -> Self {
+        Point::new(p[0], p[1])
+    }
+}
+
+impl From<Point> for [f64; 2] {
+    fn from(p: Point) -> Self {
+        [p.x, p.y]
+    }
+}
+
+impl From<(f64, f64)> for Point {
+    fn from(p: (f64, f64)) -> Self {
+        Point::new(p.0, p.1)
+    }
+}
+
+/// Length of the polyline through `points` (0 for fewer than two points).
+///
+/// ```
+/// use somkit_assign::{point::polyline_length, Point};
+/// let l = polyline_length(&[Point::new(0.0, 0.0), Point::new(3.0, 4.0), Point::new(3.0, 5.0)]);
+/// assert_eq!(l, 6.0);
+/// ```
+pub fn polyline_length(points: &[Point]) -> f64 {
+    points.windows(2).map(|w| w[0].distance(w[1])).sum()
+}
