@@ -8,6 +8,7 @@ use crate::error::DatasetError;
 /// Missing values are stored as NaN; the loaders only mark them, the consumer decides
 /// whether they are allowed. The parts always fit together: `values().len() == rows() *
 /// dim()`, the labels (if any) number `rows()` and the feature names (if any) number `dim()`.
+/// Equality compares values with `==`, so two datasets holding NaN are never equal.
 ///
 /// ```
 /// use somkit_io::Dataset;

@@ -145,7 +145,10 @@ pub(crate) fn visit_elements<R: Read + ?Sized>(
             Fill::Eof(n) => ReadFailure::Eof {
                 read: read + n as u64,
             },
-            Fill::Io(error) => ReadFailure::Io { read, error },
+            Fill::Io(n, error) => ReadFailure::Io {
+                read: read + n as u64,
+                error,
+            },
         })?;
         let first = read / size as u64;
         for (i, bytes) in chunk.chunks_exact(size).enumerate() {
@@ -160,8 +163,8 @@ pub(crate) fn visit_elements<R: Read + ?Sized>(
 enum Fill {
     /// The stream ended after this many bytes.
     Eof(usize),
-    /// The stream failed.
-    Io(io::Error),
+    /// The stream failed after this many bytes.
+    Io(usize, io::Error),
 }
 
 /// Fills `buf` completely, or says how far it got.
@@ -172,7 +175,7 @@ fn fill<R: Read + ?Sized>(reader: &mut R, buf: &mut [u8]) -> Result<(), Fill> {
             Ok(0) => return Err(Fill::Eof(done)),
             Ok(n) => done += n,
             Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
-            Err(e) => return Err(Fill::Io(e)),
+            Err(e) => return Err(Fill::Io(done, e)),
         }
     }
     Ok(())
@@ -183,11 +186,23 @@ pub(crate) fn read_up_to<R: Read + ?Sized>(reader: &mut R, buf: &mut [u8]) -> io
     match fill(reader, buf) {
         Ok(()) => Ok(buf.len()),
         Err(Fill::Eof(n)) => Ok(n),
-        Err(Fill::Io(e)) => Err(e),
+        Err(Fill::Io(_, e)) => Err(e),
     }
 }
 
-/// Reads and drops `count` bytes; returns how many there were before the stream ended.
-pub(crate) fn skip<R: Read + ?Sized>(reader: &mut R, count: u64) -> io::Result<u64> {
-    io::copy(&mut reader.take(count), &mut io::sink())
+/// Reads and drops `count` bytes; returns how many there were before the stream ended, or
+/// the failure with the number of bytes dropped before it.
+pub(crate) fn skip<R: Read + ?Sized>(reader: &mut R, count: u64) -> Result<u64, (u64, io::Error)> {
+    let mut buffer = [0u8; 8192];
+    let mut done: u64 = 0;
+    while done < count {
+        let want = usize::try_from((count - done).min(buffer.len() as u64)).unwrap_or(buffer.len());
+        match reader.read(&mut buffer[..want]) {
+            Ok(0) => break,
+            Ok(n) => done += n as u64,
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+            Err(e) => return Err((done, e)),
+        }
+    }
+    Ok(done)
 }

@@ -348,6 +348,12 @@ pub enum LoadErrorKind {
     /// Compressed data that cannot be decompressed.
     #[error("cannot decompress the gzip data: {0}")]
     Decompress(std::io::Error),
+    /// A gzip stream that stops before its end marker.
+    #[error("the gzip data is truncated or corrupt: it ends unexpectedly after {decompressed} bytes of decompressed data")]
+    TruncatedGzip {
+        /// Bytes of data decompressed before the end (header excluded).
+        decompressed: u64,
+    },
     /// A compressed NPY file (NPY loading needs to seek).
     #[error("compressed NPY files are not supported: decompress the file first")]
     CompressedNpy,

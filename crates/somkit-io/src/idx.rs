@@ -432,11 +432,17 @@ impl<'a> Source<'a> {
     }
 
     /// Moves `offset` bytes past the header, by seeking or by skipping decompressed data.
-    /// Returns how many bytes could be moved over.
-    fn advance(&mut self, header_len: u64, offset: u64) -> std::io::Result<u64> {
+    /// Returns how many bytes could be moved over, or the failure with that count.
+    fn advance(
+        &mut self,
+        header_len: u64,
+        offset: u64,
+    ) -> std::result::Result<u64, (u64, std::io::Error)> {
         match self {
             Source::Plain { reader, start, .. } => {
-                reader.seek(SeekFrom::Start(*start + header_len + offset))?;
+                reader
+                    .seek(SeekFrom::Start(*start + header_len + offset))
+                    .map_err(|e| (0, e))?;
                 Ok(offset)
             }
             Source::Gzip(decoder) => skip(decoder.as_mut(), offset),
@@ -475,7 +481,7 @@ fn read_rows<T>(
     let offset = wanted.start as u64 * row_bytes;
     let moved = source
         .advance(header.byte_len(), offset)
-        .map_err(|e| stream_error(e, compressed, 0, expected))?;
+        .map_err(|(read, e)| stream_error(e, compressed, read))?;
     if moved < offset {
         return Err(LoadErrorKind::Truncated {
             expected,
@@ -488,7 +494,7 @@ fn read_rows<T>(
             expected,
             found: offset + read,
         },
-        ReadFailure::Io { read, error } => stream_error(error, compressed, offset + read, expected),
+        ReadFailure::Io { read, error } => stream_error(error, compressed, offset + read),
         ReadFailure::NotFinite { index, value } => LoadErrorKind::NotFinite {
             row: wanted.start + (index / dim) as usize,
             column: (index % dim) as usize,
@@ -497,7 +503,7 @@ fn read_rows<T>(
     })?;
     if compressed && wanted.end == header.rows() {
         let extra = skip(source.reader(), u64::MAX)
-            .map_err(|e| stream_error(e, compressed, expected, expected))?;
+            .map_err(|(read, e)| stream_error(e, compressed, expected + read))?;
         if extra > 0 {
             return Err(LoadErrorKind::TrailingBytes { extra });
         }
@@ -596,20 +602,12 @@ fn parse_header(
     Ok(header)
 }
 
-/// The error for a failed read of a stream at `read` bytes into data of `expected` bytes.
-fn stream_error(
-    error: std::io::Error,
-    compressed: bool,
-    read: u64,
-    expected: u64,
-) -> LoadErrorKind {
+/// The error for a failed read of a stream after `read` bytes of data.
+fn stream_error(error: std::io::Error, compressed: bool, read: u64) -> LoadErrorKind {
     if !compressed {
         LoadErrorKind::Io(error)
     } else if error.kind() == std::io::ErrorKind::UnexpectedEof {
-        LoadErrorKind::Truncated {
-            expected,
-            found: read,
-        }
+        LoadErrorKind::TruncatedGzip { decompressed: read }
     } else {
         LoadErrorKind::Decompress(error)
     }

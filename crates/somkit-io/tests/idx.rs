@@ -287,7 +287,13 @@ fn refuses_corrupt_gzip_data() {
     let cut = &full[..full.len() / 2];
     let err = read(cut, &IdxOptions::new()).unwrap_err();
     assert!(
-        matches!(err.kind(), LoadErrorKind::Truncated { expected: 4000, .. }),
+        matches!(err.kind(), LoadErrorKind::TruncatedGzip { decompressed } if *decompressed < 4000),
         "{err}"
+    );
+    // Cut inside the trailer, after all the data.
+    let err = read(&full[..full.len() - 4], &IdxOptions::new());
+    assert_eq!(
+        message(err),
+        "the gzip data is truncated or corrupt: it ends unexpectedly after 4000 bytes of decompressed data"
     );
 }

@@ -109,7 +109,7 @@ pub fn read_header_from<R: Read>(mut reader: R) -> Result<NpyHeader> {
     Ok(header::read(&mut reader, None)?)
 }
 
-/// Reads NPY data from `reader`, which must be at the start of the data.
+/// Reads NPY data from `reader`, positioned at the start of the NPY data (its magic string).
 ///
 /// ```
 /// let bytes = b"PK\x03\x04";
