@@ -311,7 +311,11 @@ pub(crate) fn best_unit(
     if units * dim < PARALLEL_SINGLE_WORK {
         return scan_range(0, codebook.values);
     }
-    let chunk_units = (PARALLEL_SINGLE_WORK / 4 / dim).max(1);
+    // One chunk per thread: every unit's score is computed the same way whatever the
+    // chunking, and the reduction keeps the lowest score with the lowest index, so the
+    // answer does not depend on the thread count.
+    let threads = rayon::current_num_threads().max(1);
+    let chunk_units = units.div_ceil(threads).max(64);
     codebook
         .values
         .par_chunks(chunk_units * dim)

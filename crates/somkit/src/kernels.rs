@@ -1,64 +1,194 @@
-//! Small vector kernels compiled for several instruction sets and picked at run time.
+//! Small vector kernels, with AVX-512 and AVX2 versions picked at run time.
 //!
-//! Each kernel keeps 16 independent partial sums and combines them in a fixed order, so
-//! the result is bit-identical whichever instruction set runs it.
+//! The reductions keep 64 partial sums (lane `i` sums elements `i`, `i + 64`, …, the
+//! tail included) with
+//! fused multiply-adds and combine them in one fixed order, in every version: the result
+//! is bit-identical whichever instruction set runs it. The element-wise kernels are left to
+//! the compiler's vectoriser, compiled once per instruction set.
 
 use multiversion::multiversion;
 
-const LANES: usize = 16;
+/// Partial sums per reduction (four AVX-512 registers: enough to hide the FMA latency).
+const LANES: usize = 64;
 
-fn combine(acc: [f32; LANES]) -> f32 {
-    let mut a = acc;
+/// Combines the partial sums in a fixed order (a halving tree).
+#[inline(always)]
+fn combine(mut acc: [f32; LANES]) -> f32 {
     let mut width = LANES / 2;
     while width > 0 {
         for i in 0..width {
-            a[i] += a[i + width];
+            acc[i] += acc[i + width];
         }
         width /= 2;
     }
-    a[0]
+    acc[0]
+}
+
+/// The scalar definition every version reproduces.
+fn reduce_scalar(a: &[f32], b: &[f32], f: impl Fn(f32, f32, f32) -> f32) -> f32 {
+    let split = a.len() / LANES * LANES;
+    let mut acc = [0f32; LANES];
+    for (ca, cb) in a[..split].chunks_exact(LANES).zip(b[..split].chunks_exact(LANES)) {
+        for i in 0..LANES {
+            acc[i] = f(ca[i], cb[i], acc[i]);
+        }
+    }
+    for (j, (x, y)) in a[split..].iter().zip(&b[split..]).enumerate() {
+        acc[j] = f(*x, *y, acc[j]);
+    }
+    combine(acc)
+}
+
+#[inline]
+fn fma_product(x: f32, y: f32, acc: f32) -> f32 {
+    x.mul_add(y, acc)
+}
+
+#[inline]
+fn fma_square_diff(x: f32, y: f32, acc: f32) -> f32 {
+    let d = x - y;
+    d.mul_add(d, acc)
+}
+
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use super::{combine, fma_product, fma_square_diff, LANES};
+    use std::arch::x86_64::*;
+
+    macro_rules! reduction {
+        ($name512:ident, $name256:ident, $scalar:ident, $body512:expr, $body256:expr) => {
+            /// AVX-512 version.
+            #[target_feature(enable = "avx512f")]
+            pub(super) unsafe fn $name512(a: &[f32], b: &[f32]) -> f32 {
+                let split = a.len() / LANES * LANES;
+                let (pa, pb) = (a.as_ptr(), b.as_ptr());
+                let mut acc_v = [_mm512_setzero_ps(); 4];
+                let mut i = 0;
+                while i < split {
+                    for (q, acc) in acc_v.iter_mut().enumerate() {
+                        // SAFETY: i + 16q + 16 <= split <= len of both slices.
+                        unsafe {
+                            let xa = _mm512_loadu_ps(pa.add(i + 16 * q));
+                            let xb = _mm512_loadu_ps(pb.add(i + 16 * q));
+                            *acc = $body512(xa, xb, *acc);
+                        }
+                    }
+                    i += LANES;
+                }
+                let mut acc = [0f32; LANES];
+                for (q, v) in acc_v.iter().enumerate() {
+                    // SAFETY: acc holds 64 floats.
+                    unsafe { _mm512_storeu_ps(acc.as_mut_ptr().add(16 * q), *v) };
+                }
+                for (j, (x, y)) in a[split..].iter().zip(&b[split..]).enumerate() {
+                    acc[j] = $scalar(*x, *y, acc[j]);
+                }
+                combine(acc)
+            }
+
+            /// AVX2 + FMA version.
+            #[target_feature(enable = "avx2,fma")]
+            pub(super) unsafe fn $name256(a: &[f32], b: &[f32]) -> f32 {
+                let split = a.len() / LANES * LANES;
+                let (pa, pb) = (a.as_ptr(), b.as_ptr());
+                let mut acc_v = [_mm256_setzero_ps(); 8];
+                let mut i = 0;
+                while i < split {
+                    for (q, acc) in acc_v.iter_mut().enumerate() {
+                        // SAFETY: i + 8q + 8 <= split <= len of both slices.
+                        unsafe {
+                            let xa = _mm256_loadu_ps(pa.add(i + 8 * q));
+                            let xb = _mm256_loadu_ps(pb.add(i + 8 * q));
+                            *acc = $body256(xa, xb, *acc);
+                        }
+                    }
+                    i += LANES;
+                }
+                let mut acc = [0f32; LANES];
+                for (q, v) in acc_v.iter().enumerate() {
+                    // SAFETY: acc holds 64 floats.
+                    unsafe { _mm256_storeu_ps(acc.as_mut_ptr().add(8 * q), *v) };
+                }
+                for (j, (x, y)) in a[split..].iter().zip(&b[split..]).enumerate() {
+                    acc[j] = $scalar(*x, *y, acc[j]);
+                }
+                combine(acc)
+            }
+        };
+    }
+
+    reduction!(
+        dot512,
+        dot256,
+        fma_product,
+        |x, y, acc| _mm512_fmadd_ps(x, y, acc),
+        |x, y, acc| _mm256_fmadd_ps(x, y, acc)
+    );
+    reduction!(
+        sqdist512,
+        sqdist256,
+        fma_square_diff,
+        |x, y, acc| {
+            let d = _mm512_sub_ps(x, y);
+            _mm512_fmadd_ps(d, d, acc)
+        },
+        |x, y, acc| {
+            let d = _mm256_sub_ps(x, y);
+            _mm256_fmadd_ps(d, d, acc)
+        }
+    );
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Isa {
+    Avx512,
+    Avx2,
+    Scalar,
+}
+
+fn isa() -> Isa {
+    use std::sync::OnceLock;
+    static ISA: OnceLock<Isa> = OnceLock::new();
+    *ISA.get_or_init(|| {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                return Isa::Avx512;
+            }
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                return Isa::Avx2;
+            }
+        }
+        Isa::Scalar
+    })
 }
 
 /// Σ aᵢ·bᵢ.
-#[multiversion(targets("x86_64+avx512f+avx512bw+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
 pub(crate) fn dot(a: &[f32], b: &[f32]) -> f32 {
-    debug_assert_eq!(a.len(), b.len());
-    let mut acc = [0f32; LANES];
-    let split = a.len() / LANES * LANES;
-    for (ca, cb) in a[..split]
-        .chunks_exact(LANES)
-        .zip(b[..split].chunks_exact(LANES))
-    {
-        for i in 0..LANES {
-            acc[i] += ca[i] * cb[i];
-        }
+    assert_eq!(a.len(), b.len());
+    match isa() {
+        // SAFETY: the feature was detected at run time.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { x86::dot512(a, b) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { x86::dot256(a, b) },
+        _ => reduce_scalar(a, b, fma_product),
     }
-    for (i, (x, y)) in a[split..].iter().zip(&b[split..]).enumerate() {
-        acc[i] += x * y;
-    }
-    combine(acc)
 }
 
 /// Σ (aᵢ − bᵢ)².
-#[multiversion(targets("x86_64+avx512f+avx512bw+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
 pub(crate) fn squared_distance(a: &[f32], b: &[f32]) -> f32 {
-    debug_assert_eq!(a.len(), b.len());
-    let mut acc = [0f32; LANES];
-    let split = a.len() / LANES * LANES;
-    for (ca, cb) in a[..split]
-        .chunks_exact(LANES)
-        .zip(b[..split].chunks_exact(LANES))
-    {
-        for i in 0..LANES {
-            let d = ca[i] - cb[i];
-            acc[i] += d * d;
-        }
+    assert_eq!(a.len(), b.len());
+    match isa() {
+        // SAFETY: the feature was detected at run time.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { x86::sqdist512(a, b) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { x86::sqdist256(a, b) },
+        _ => reduce_scalar(a, b, fma_square_diff),
     }
-    for (i, (x, y)) in a[split..].iter().zip(&b[split..]).enumerate() {
-        let d = x - y;
-        acc[i] += d * d;
-    }
-    combine(acc)
 }
 
 /// w ← w + s·(x − w).
@@ -91,6 +221,37 @@ pub(crate) fn pull_towards_observed(w: &mut [f32], x: &[f32], s: f32) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_instruction_set_gives_the_same_bits() {
+        let a: Vec<f32> = (0..1000).map(|i| (i as f32 * 0.37).sin()).collect();
+        let b: Vec<f32> = (0..1000).map(|i| (i as f32 * 0.11).cos()).collect();
+        for n in [0usize, 5, 31, 32, 33, 100, 784, 1000] {
+            let (a, b) = (&a[..n], &b[..n]);
+            let want_dot = reduce_scalar(a, b, fma_product);
+            let want_sq = reduce_scalar(a, b, fma_square_diff);
+            #[cfg(target_arch = "x86_64")]
+            {
+                if std::arch::is_x86_feature_detected!("avx512f") {
+                    // SAFETY: feature detected.
+                    unsafe {
+                        assert_eq!(x86::dot512(a, b).to_bits(), want_dot.to_bits());
+                        assert_eq!(x86::sqdist512(a, b).to_bits(), want_sq.to_bits());
+                    }
+                }
+                if std::arch::is_x86_feature_detected!("avx2")
+                    && std::arch::is_x86_feature_detected!("fma")
+                {
+                    // SAFETY: features detected.
+                    unsafe {
+                        assert_eq!(x86::dot256(a, b).to_bits(), want_dot.to_bits());
+                        assert_eq!(x86::sqdist256(a, b).to_bits(), want_sq.to_bits());
+                    }
+                }
+            }
+            assert_eq!(dot(a, b).to_bits(), want_dot.to_bits());
+        }
+    }
 
     #[test]
     fn kernels_match_plain_loops() {

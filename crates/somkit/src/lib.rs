@@ -14,6 +14,7 @@ mod kernels;
 pub mod labels;
 mod matmul;
 pub mod metrics;
+pub mod model_io;
 pub mod neighbourhood;
 pub mod schedule;
 pub mod som;

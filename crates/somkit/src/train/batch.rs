@@ -7,7 +7,10 @@
 //! * **gather** — for each unit, visit the winning units inside the neighbourhood's
 //!   support on the grid; best when the support is small;
 //! * **dense** — one matrix product of the weights H (units × winners) with [S | n]; best
-//!   when the support covers a good part of the map.
+//!   when the support covers a good part of the map;
+//! * **separable** — on rectangular grids the gaussian factorises, h = g(Δrow)·g(Δcol), so
+//!   H = G_rows ⊗ G_cols and H·[S | n] is two small products, one along each grid axis:
+//!   rows·cols·(rows + cols) multiply-adds per column instead of (rows·cols)².
 //!
 //! The choice follows an estimate of the work of each, and both give the same map up to
 //! rounding. With missing values the counts are kept per component, so that a missing
@@ -20,7 +23,7 @@ use crate::bmu;
 use crate::data::Samples;
 use crate::grid::{Grid, Topology};
 use crate::matmul;
-use crate::neighbourhood::{Neighbourhood, WeightTable};
+use crate::neighbourhood::{Kernel, Neighbourhood, WeightTable};
 use crate::som::Som;
 
 /// Rows of H per dense product (one rayon task each).
@@ -107,14 +110,56 @@ pub(crate) fn unit_sums(som: &Som, data: &Samples) -> UnitSums {
 /// Runs one batch epoch at radius `sigma`.
 pub(super) fn epoch(som: &mut Som, data: &Samples, neighbourhood: &Neighbourhood, sigma: f64) {
     let sums = unit_sums(som, data);
+    let way = choose(som.grid(), neighbourhood, sigma, sums.won.len());
+    smooth(som, &sums, neighbourhood, sigma, way);
+}
+
+/// How the neighbourhood sums are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Smoothing {
+    Gather,
+    Dense,
+    Separable,
+}
+
+fn choose(grid: &Grid, neighbourhood: &Neighbourhood, sigma: f64, won: usize) -> Smoothing {
+    let radius = neighbourhood.support_radius(sigma).min(grid.diameter());
+    if dense_is_cheaper(grid, radius, won) {
+        if separable(grid, neighbourhood, sigma) {
+            Smoothing::Separable
+        } else {
+            Smoothing::Dense
+        }
+    } else {
+        Smoothing::Gather
+    }
+}
+
+/// Whether h(k, j) = g(Δrow)·g(Δcol) exactly: a gaussian without an active cut-off on a
+/// rectangular grid (toroidal wrapping acts on each axis alone, so it factorises too).
+fn separable(grid: &Grid, neighbourhood: &Neighbourhood, sigma: f64) -> bool {
+    grid.topology() == Topology::Rectangular
+        && neighbourhood.kernel() == Kernel::Gaussian
+        && neighbourhood
+            .cutoff()
+            .is_none_or(|c| c * sigma >= grid.diameter())
+}
+
+pub(crate) fn smooth(
+    som: &mut Som,
+    sums: &UnitSums,
+    neighbourhood: &Neighbourhood,
+    sigma: f64,
+    way: Smoothing,
+) {
     let grid = *som.grid();
     let diameter = grid.diameter();
     let radius = neighbourhood.support_radius(sigma).min(diameter);
-    let table = WeightTable::new(*neighbourhood, sigma, diameter * diameter);
-    if dense_is_cheaper(&grid, radius, sums.won.len()) {
-        smooth_dense(som, &sums, &table);
-    } else {
-        smooth_gather(som, &sums, &table, radius);
+    let table = || WeightTable::new(*neighbourhood, sigma, diameter * diameter);
+    match way {
+        Smoothing::Gather => smooth_gather(som, sums, &table(), radius),
+        Smoothing::Dense => smooth_dense(som, sums, &table()),
+        Smoothing::Separable => smooth_separable(som, sums, sigma),
     }
 }
 
@@ -213,16 +258,79 @@ fn smooth_dense(som: &mut Som, sums: &UnitSums, table: &WeightTable) {
         });
 }
 
-#[cfg(test)]
-pub(crate) fn smooth_with(som: &mut Som, data: &Samples, neighbourhood: &Neighbourhood, sigma: f64, dense: bool) {
-    let sums = unit_sums(som, data);
+/// The separable gaussian: H·B = (G_rows ⊗ G_cols)·B, first along columns within each
+/// grid row, then along rows.
+fn smooth_separable(som: &mut Som, sums: &UnitSums, sigma: f64) {
+    let dim = som.dim();
     let grid = *som.grid();
-    let diameter = grid.diameter();
-    let radius = neighbourhood.support_radius(sigma).min(diameter);
-    let table = WeightTable::new(*neighbourhood, sigma, diameter * diameter);
-    if dense {
-        smooth_dense(som, &sums, &table);
-    } else {
-        smooth_gather(som, &sums, &table, radius);
+    let (rows, cols) = (grid.rows(), grid.cols());
+    let cc = sums.count_cols;
+    let width = dim + cc;
+    let axis = |n: usize| -> Vec<f32> {
+        let mut g = vec![0f32; n * n];
+        for a in 0..n {
+            for b in 0..n {
+                let mut d = a.abs_diff(b) as f64;
+                if grid.is_toroidal() {
+                    d = d.min(n as f64 - d);
+                }
+                g[a * n + b] = (-(d * d) / (2.0 * sigma * sigma)).exp() as f32;
+            }
+        }
+        g
+    };
+    let (g_rows, g_cols) = (axis(rows), axis(cols));
+    // B = [S | n] for every unit (zero for units that won nothing).
+    let mut b = vec![0f32; grid.len() * width];
+    for (r, &j) in sums.won.iter().enumerate() {
+        b[j * width..j * width + dim].copy_from_slice(&sums.sums[r * dim..(r + 1) * dim]);
+        b[j * width + dim..(j + 1) * width].copy_from_slice(&sums.counts[r * cc..(r + 1) * cc]);
     }
+    // Along columns: T[r] = G_cols · B[r], each grid row a (cols × width) block.
+    let row_len = cols * width;
+    let mut t = vec![0f32; grid.len() * width];
+    t.par_chunks_mut(row_len)
+        .zip(b.par_chunks(row_len))
+        .for_each(|(t_r, b_r)| {
+            matmul::a_b(cols, width, cols, &g_cols, cols, b_r, width, t_r, width);
+        });
+    drop(b);
+    // Along rows: out = G_rows · T, with T seen as rows × (cols·width).
+    let mut out = vec![0f32; grid.len() * width];
+    out.par_chunks_mut(row_len * SEPARABLE_ROW_BLOCK)
+        .enumerate()
+        .for_each(|(block, out_block)| {
+            let first = block * SEPARABLE_ROW_BLOCK;
+            let m = out_block.len() / row_len;
+            matmul::a_b(
+                m,
+                row_len,
+                rows,
+                &g_rows[first * rows..],
+                rows,
+                &t,
+                row_len,
+                out_block,
+                row_len,
+            );
+        });
+    som.codebook_mut()
+        .par_chunks_mut(dim)
+        .zip(out.par_chunks(width))
+        .for_each(|(w, row)| apply(w, &row[..dim], &row[dim..]));
+}
+
+/// Grid rows per task in the second separable product.
+const SEPARABLE_ROW_BLOCK: usize = 4;
+
+#[cfg(test)]
+pub(crate) fn smooth_with(
+    som: &mut Som,
+    data: &Samples,
+    neighbourhood: &Neighbourhood,
+    sigma: f64,
+    way: Smoothing,
+) {
+    let sums = unit_sums(som, data);
+    smooth(som, &sums, neighbourhood, sigma, way);
 }

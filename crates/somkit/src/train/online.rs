@@ -8,7 +8,7 @@
 use rand::seq::SliceRandom;
 use rayon::prelude::*;
 
-use super::{Order, Trainer, MIN_SIGMA};
+use super::{Order, TimeUnit, Trainer, MIN_SIGMA};
 use crate::bmu::best_unit;
 use crate::data::Samples;
 use crate::kernels;
@@ -46,13 +46,16 @@ pub(super) fn epoch(
     let mut weights = vec![0f32; grid.len()];
     let mut touched: Vec<usize> = Vec::new();
     let (mut lr, mut sigma) = (0.0, 0.0);
+    // With σ fixed for the epoch a lookup table pays; with σ changing every step, a table
+    // would cost more than the few weights each step needs.
+    let sigma_per_epoch = config.time_unit == TimeUnit::Epoch;
     let mut table_sigma = f64::NAN;
     let mut table = WeightTable::new(config.neighbourhood, 1.0, 0.0);
     for (step, &i) in order.iter().enumerate() {
         let (t, total) = trainer.time(epoch, step, n);
         lr = config.learning_rate.value(t, total);
         sigma = trainer.radius().value(t, total).max(MIN_SIGMA);
-        if sigma != table_sigma {
+        if sigma_per_epoch && sigma != table_sigma {
             table = WeightTable::new(config.neighbourhood, sigma, max_d2);
             table_sigma = sigma;
         }
@@ -62,8 +65,13 @@ pub(super) fn epoch(
         let codebook = som.codebook_mut();
         // Collect the support's weights first; visiting the grid costs no D.
         touched.clear();
+        let neighbourhood = &config.neighbourhood;
         grid.for_each_within(winner, radius, |k, d2| {
-            let h = table.weight_sq(d2);
+            let h = if sigma_per_epoch {
+                table.weight_sq(d2)
+            } else {
+                neighbourhood.weight_sq(d2, sigma) as f32
+            };
             if h != 0.0 {
                 weights[k] = h;
                 touched.push(k);

@@ -114,14 +114,18 @@ fn batch_epoch_matches_the_naive_batch_map() {
                 let h = Neighbourhood::new(kernel);
                 let som = Som::initialised(grid, &data, &Init::Samples, 3).unwrap();
                 let want = naive_batch_epoch(&som, &data, &h, sigma);
-                for dense in [false, true] {
+                let mut ways = vec![batch::Smoothing::Gather, batch::Smoothing::Dense];
+                if kernel == Kernel::Gaussian && grid.topology() == crate::Topology::Rectangular {
+                    ways.push(batch::Smoothing::Separable);
+                }
+                for way in ways {
                     let mut fast = som.clone();
-                    batch::smooth_with(&mut fast, &data, &h, sigma, dense);
+                    batch::smooth_with(&mut fast, &data, &h, sigma, way);
                     assert_close(
                         fast.codebook(),
                         &want,
                         1e-5,
-                        &format!("{grid:?} {kernel:?} sigma {sigma} dense {dense}"),
+                        &format!("{grid:?} {kernel:?} sigma {sigma} {way:?}"),
                     );
                 }
             }
@@ -136,21 +140,30 @@ fn batch_training_matches_naive_over_epochs_with_missing_values() {
     x[4] = f32::NAN;
     x[17] = f32::NAN;
     let data = Samples::with_missing(&x, dim).unwrap();
-    let grid = Grid::hexagonal(4, 4).unwrap();
-    let h = Neighbourhood::new(Kernel::Gaussian);
-    let trainer = TrainConfig::batch(5)
-        .radius(Schedule::linear(2.0, 0.5))
-        .check(&grid)
-        .unwrap();
-    let mut som = Som::initialised(grid, &data, &Init::Pca, 0).unwrap();
-    let mut reference = som.clone();
-    trainer.train(&mut som, &data, &mut ()).unwrap();
-    for epoch in 0..5 {
-        let sigma = trainer.sigma(epoch, data.len());
-        let w = naive_batch_epoch(&reference, &data, &h, sigma);
-        reference = Som::new(grid, dim, w).unwrap();
+    for grid in [
+        Grid::hexagonal(4, 4).unwrap(),
+        Grid::rectangular(4, 5).unwrap().into_toroidal().unwrap(),
+    ] {
+        let h = Neighbourhood::new(Kernel::Gaussian);
+        let trainer = TrainConfig::batch(5)
+            .radius(Schedule::linear(3.0, 0.5))
+            .check(&grid)
+            .unwrap();
+        let mut som = Som::initialised(grid, &data, &Init::Pca, 0).unwrap();
+        let mut reference = som.clone();
+        trainer.train(&mut som, &data, &mut ()).unwrap();
+        for epoch in 0..5 {
+            let sigma = trainer.sigma(epoch, data.len());
+            let w = naive_batch_epoch(&reference, &data, &h, sigma);
+            reference = Som::new(grid, dim, w).unwrap();
+        }
+        assert_close(
+            som.codebook(),
+            reference.codebook(),
+            1e-5,
+            &format!("batch with NaN on {grid:?}"),
+        );
     }
-    assert_close(som.codebook(), reference.codebook(), 1e-5, "batch with NaN");
 }
 
 #[test]

@@ -1,0 +1,283 @@
+//! Saving and loading maps.
+//!
+//! The file format (all integers little-endian):
+//!
+//! | bytes | content |
+//! |---|---|
+//! | 8 | magic `SOMKIT\0M` |
+//! | 4 | format version (`1`) |
+//! | 4 | header length `h` |
+//! | h | header: JSON with the grid, dimension, distance and label classes |
+//! | 4·units·dim | codebook, f32 |
+//! | 8·units·classes | label votes, u64 (only when the header lists classes) |
+//! | 4 | CRC-32 of everything before it |
+//!
+//! Loading checks the magic, the version, every length and the checksum before it trusts
+//! anything, so a truncated, corrupted or foreign file is a clear error. Weights are stored
+//! bit for bit: a save → load round trip is exact.
+//!
+//! ```
+//! use somkit::{Grid, Som};
+//! let som = Som::new(Grid::hexagonal(2, 2).unwrap(), 1, vec![0.1, 0.2, 0.3, 0.4]).unwrap();
+//! let bytes = som.to_bytes();
+//! assert_eq!(Som::from_bytes(&bytes).unwrap(), som);
+//! let mut corrupted = bytes.clone();
+//! corrupted[30] ^= 1;
+//! assert!(Som::from_bytes(&corrupted).is_err());
+//! ```
+
+use std::fs;
+use std::io::Write;
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::distance::VectorDistance;
+use crate::error::{Result, SomError};
+use crate::grid::Grid;
+use crate::labels::LabelVotes;
+use crate::som::Som;
+
+/// The first eight bytes of every model file.
+pub const MAGIC: [u8; 8] = *b"SOMKIT\0M";
+/// The format version this build writes and reads.
+pub const FORMAT_VERSION: u32 = 1;
+
+#[derive(Serialize, Deserialize)]
+struct Header {
+    grid: Grid,
+    dim: usize,
+    distance: VectorDistance,
+    classes: Option<Vec<String>>,
+}
+
+impl Som {
+    /// The map in the model file format.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let header = Header {
+            grid: *self.grid(),
+            dim: self.dim(),
+            distance: self.distance(),
+            classes: self.labels().map(|l| l.classes().to_vec()),
+        };
+        let json = serde_json::to_vec(&header).expect("the header always serialises");
+        let mut out = Vec::with_capacity(20 + json.len() + self.codebook().len() * 4);
+        out.extend_from_slice(&MAGIC);
+        out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        out.extend_from_slice(&(json.len() as u32).to_le_bytes());
+        out.extend_from_slice(&json);
+        for w in self.codebook() {
+            out.extend_from_slice(&w.to_le_bytes());
+        }
+        if let Some(labels) = self.labels() {
+            for c in labels.counts() {
+                out.extend_from_slice(&c.to_le_bytes());
+            }
+        }
+        let crc = crc32fast::hash(&out);
+        out.extend_from_slice(&crc.to_le_bytes());
+        out
+    }
+
+    /// Reads a map from the model file format.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Som> {
+        let malformed = |what: String| SomError::MalformedModel(what);
+        if bytes.len() < MAGIC.len() || bytes[..MAGIC.len()] != MAGIC {
+            return Err(malformed("not a somkit model (wrong magic)".into()));
+        }
+        if bytes.len() < 20 {
+            return Err(malformed(format!(
+                "truncated: {} bytes, the fixed header alone needs 20",
+                bytes.len()
+            )));
+        }
+        let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
+        if version != FORMAT_VERSION {
+            return Err(SomError::UnsupportedVersion {
+                found: version,
+                supported: FORMAT_VERSION,
+            });
+        }
+        let (body, tail) = bytes.split_at(bytes.len() - 4);
+        let stored = u32::from_le_bytes(tail.try_into().expect("4 bytes"));
+        let computed = crc32fast::hash(body);
+        if stored != computed {
+            return Err(SomError::ChecksumMismatch { stored, computed });
+        }
+        let header_len = u32::from_le_bytes(body[12..16].try_into().expect("4 bytes")) as usize;
+        let rest = &body[16..];
+        if header_len > rest.len() {
+            return Err(malformed(format!(
+                "header length {header_len} exceeds the {} bytes that follow",
+                rest.len()
+            )));
+        }
+        let header: Header = serde_json::from_slice(&rest[..header_len])
+            .map_err(|e| malformed(format!("bad header: {e}")))?;
+        let grid = Grid::new(
+            header.grid.rows(),
+            header.grid.cols(),
+            header.grid.topology(),
+            header.grid.is_toroidal(),
+        )?;
+        let payload = &rest[header_len..];
+        let values = (grid.len() as u128) * header.dim as u128;
+        let classes = header.classes.as_ref().map_or(0, |c| c.len()) as u128;
+        let expected = values * 4 + grid.len() as u128 * classes * 8;
+        if expected != payload.len() as u128 {
+            return Err(malformed(format!(
+                "a {} x {} map of dimension {} with {} label classes needs {expected} data bytes, found {}",
+                grid.rows(),
+                grid.cols(),
+                header.dim,
+                classes,
+                payload.len()
+            )));
+        }
+        let (weights, votes) = payload.split_at(values as usize * 4);
+        let codebook: Vec<f32> = weights
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes(b.try_into().expect("4 bytes")))
+            .collect();
+        let mut som = Som::new(grid, header.dim, codebook)?.with_distance(header.distance);
+        if let Some(classes) = header.classes {
+            let counts: Vec<u64> = votes
+                .chunks_exact(8)
+                .map(|b| u64::from_le_bytes(b.try_into().expect("8 bytes")))
+                .collect();
+            let labels = LabelVotes::from_parts(classes, counts)
+                .ok_or_else(|| malformed("label votes without classes".into()))?;
+            som.set_labels(labels)?;
+        }
+        Ok(som)
+    }
+
+    /// Writes the map to `path` atomically: to a temporary file in the same folder, then
+    /// renamed, so an interrupted save never leaves a truncated model.
+    pub fn save(&self, path: impl AsRef<Path>) -> Result<()> {
+        write_atomically(path.as_ref(), &self.to_bytes())
+    }
+
+    /// Reads a map saved by [`Som::save`].
+    pub fn load(path: impl AsRef<Path>) -> Result<Som> {
+        let path = path.as_ref();
+        let bytes = fs::read(path).map_err(|e| SomError::Io(format!("{}: {e}", path.display())))?;
+        Som::from_bytes(&bytes)
+    }
+}
+
+/// Writes `bytes` to a temporary sibling of `path`, syncs it and renames it into place.
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    let io = |e: std::io::Error| SomError::Io(format!("{}: {e}", path.display()));
+    let name = path
+        .file_name()
+        .ok_or_else(|| SomError::Io(format!("{}: not a file path", path.display())))?;
+    let mut tmp_name = std::ffi::OsString::from(".");
+    tmp_name.push(name);
+    tmp_name.push(format!(".tmp-{}", std::process::id()));
+    let tmp = path.with_file_name(tmp_name);
+    let result = (|| {
+        let mut f = fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = fs::remove_file(&tmp);
+    }
+    result.map_err(io)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::data::Samples;
+    use proptest::prelude::*;
+
+    fn labelled_som() -> Som {
+        let mut som = Som::new(Grid::line(3).unwrap(), 1, vec![0.0, 5.0, 10.0])
+            .unwrap()
+            .with_distance(VectorDistance::Manhattan);
+        let x = [0.1f32, 9.0, 9.5];
+        som.vote_labels(&Samples::new(&x, 1).unwrap(), &["a", "b", "b"])
+            .unwrap();
+        som
+    }
+
+    #[test]
+    fn round_trip_keeps_labels_and_distance() {
+        let som = labelled_som();
+        let back = Som::from_bytes(&som.to_bytes()).unwrap();
+        assert_eq!(back, som);
+    }
+
+    #[test]
+    fn every_corruption_is_detected() {
+        let bytes = labelled_som().to_bytes();
+        for cut in 0..bytes.len() {
+            assert!(Som::from_bytes(&bytes[..cut]).is_err(), "truncated at {cut}");
+        }
+        for i in 0..bytes.len() {
+            for bit in [0, 3, 7] {
+                let mut b = bytes.clone();
+                b[i] ^= 1 << bit;
+                assert!(Som::from_bytes(&b).is_err(), "flip byte {i} bit {bit}");
+            }
+        }
+    }
+
+    #[test]
+    fn wrong_version_is_named() {
+        let mut b = labelled_som().to_bytes();
+        b[8] = 9;
+        let n = b.len();
+        let crc = crc32fast::hash(&b[..n - 4]);
+        b[n - 4..].copy_from_slice(&crc.to_le_bytes());
+        assert_eq!(
+            Som::from_bytes(&b).unwrap_err(),
+            SomError::UnsupportedVersion {
+                found: 9,
+                supported: 1
+            }
+        );
+    }
+
+    #[test]
+    fn save_and_load_a_file() {
+        let dir = std::env::temp_dir().join(format!("somkit-model-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("map.som");
+        let som = labelled_som();
+        som.save(&path).unwrap();
+        assert_eq!(Som::load(&path).unwrap(), som);
+        let leftovers: Vec<_> = fs::read_dir(&dir).unwrap().collect();
+        assert_eq!(leftovers.len(), 1, "no temporary file left behind");
+        assert!(matches!(
+            Som::load(dir.join("missing.som")),
+            Err(SomError::Io(_))
+        ));
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    proptest! {
+        #[test]
+        fn round_trip_is_exact(
+            rows in 1usize..5,
+            cols in 1usize..5,
+            dim in 1usize..4,
+            hex in any::<bool>(),
+            seed in any::<u32>(),
+        ) {
+            let grid = if hex { Grid::hexagonal(rows, cols) } else { Grid::rectangular(rows, cols) }.unwrap();
+            let codebook: Vec<f32> = (0..grid.len() * dim)
+                .map(|i| f32::from_bits((i as u32).wrapping_mul(2654435761) ^ seed) % 1e6)
+                .map(|v| if v.is_finite() { v } else { 0.5 })
+                .collect();
+            let som = Som::new(grid, dim, codebook).unwrap();
+            let back = Som::from_bytes(&som.to_bytes()).unwrap();
+            prop_assert_eq!(back.codebook().iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                            som.codebook().iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+            prop_assert_eq!(back.grid(), som.grid());
+        }
+    }
+}
