@@ -92,6 +92,12 @@ fn main() {
     println!("data {n} x {dim}, map {rows} x {cols}, {threads} threads");
     println!("bare GEMM ({n} x {dim})·({dim} x {k}): {gemm_s:.3} s ({gflops:.0} GFLOP/s)");
     println!("BMU search:   {bmu_s:.3} s  = {:.2} x GEMM", bmu_s / gemm_s);
-    println!("batch epoch:  {batch_s:.3} s  = {:.2} x GEMM", batch_s / gemm_s);
-    println!("online epoch: {online_s:.3} s  = {:.2} x GEMM", online_s / gemm_s);
+    println!(
+        "batch epoch:  {batch_s:.3} s  = {:.2} x GEMM",
+        batch_s / gemm_s
+    );
+    println!(
+        "online epoch: {online_s:.3} s  = {:.2} x GEMM",
+        online_s / gemm_s
+    );
 }

@@ -1,5 +1,5 @@
-use std::time::Instant;
 use somkit::{Grid, Som};
+use std::time::Instant;
 fn main() {
     for units in [100usize, 2500] {
         let dim = 784;
@@ -13,6 +13,9 @@ fn main() {
             acc += som.bmu(&x).unwrap().unit;
         }
         let s = t.elapsed().as_secs_f64();
-        println!("units {units}: {:.1} ns per unit-distance ({acc})", s / (reps * units) as f64 * 1e9);
+        println!(
+            "units {units}: {:.1} ns per unit-distance ({acc})",
+            s / (reps * units) as f64 * 1e9
+        );
     }
 }

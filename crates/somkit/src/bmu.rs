@@ -22,8 +22,9 @@ const ROW_BLOCK: usize = 256;
 const UNIT_TILE: usize = 512;
 /// Below this dimension the direct loop beats the GEMM.
 const GEMM_MIN_DIM: usize = 16;
-/// Units × dimension above which a single-sample search is split over threads.
-const PARALLEL_SINGLE_WORK: usize = 1 << 16;
+/// Units × dimension above which a single-sample search is split over threads (below
+/// it, waking a second thread costs more than it saves).
+const PARALLEL_SINGLE_WORK: usize = 1 << 20;
 
 /// The best-matching unit of a sample and its distance.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -297,7 +298,11 @@ pub(crate) fn best_unit(
             metric.score(x, w)
         }
     };
+    let plain_euclidean = metric == VectorDistance::Euclidean && !missing;
     let scan_range = |first: usize, chunk: &[f32]| {
+        if plain_euclidean {
+            return kernels::nearest_row(x, chunk, first);
+        }
         let mut best = (first, f32::INFINITY);
         for (k, w) in chunk.chunks_exact(dim).enumerate() {
             let s = score(w);
@@ -369,7 +374,7 @@ mod tests {
                 let slow = search_naive(&data, cb, metric);
                 for i in 0..rows {
                     assert_eq!(fast[i].first as usize, slow[i].0, "{metric:?} row {i}");
-                    let d = metric.from_score(fast[i].first_score);
+                    let d = metric.distance_from_score(fast[i].first_score);
                     assert!((d - slow[i].1).abs() < 1e-4, "{metric:?} row {i}");
                     let single = best_unit(data.row(i), cb, metric, false);
                     assert_eq!(single.0, slow[i].0);
@@ -383,7 +388,9 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(5);
         let (rows, dim, units) = (200, 24, 50);
         let x: Vec<f32> = (0..rows * dim).map(|_| rng.random::<f32>() - 0.3).collect();
-        let w: Vec<f32> = (0..units * dim).map(|_| rng.random::<f32>() - 0.3).collect();
+        let w: Vec<f32> = (0..units * dim)
+            .map(|_| rng.random::<f32>() - 0.3)
+            .collect();
         let data = Samples::new(&x, dim).unwrap();
         let cb = CodebookRef { values: &w, dim };
         let fast = search(&data, cb, VectorDistance::Cosine);
@@ -399,7 +406,10 @@ mod tests {
         let x = integer_data(200, 20, 3);
         let w = integer_data(40, 20, 4);
         let data = Samples::new(&x, 20).unwrap();
-        let cb = CodebookRef { values: &w, dim: 20 };
+        let cb = CodebookRef {
+            values: &w,
+            dim: 20,
+        };
         for b in search(&data, cb, VectorDistance::Euclidean) {
             assert_ne!(b.first, b.second);
             assert!(b.first_score <= b.second_score);

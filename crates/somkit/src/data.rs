@@ -137,7 +137,7 @@ fn check_shape(values: &[f32], dim: usize) -> Result<()> {
     if values.is_empty() {
         return Err(SomError::EmptyData);
     }
-    if values.len() % dim != 0 {
+    if !values.len().is_multiple_of(dim) {
         return Err(SomError::RaggedData {
             len: values.len(),
             dim,
@@ -167,7 +167,10 @@ mod tests {
             Samples::new(&[1.0; 5], 2).unwrap_err(),
             SomError::RaggedData { len: 5, dim: 2 }
         );
-        assert_eq!(Samples::new(&[1.0], 0).unwrap_err(), SomError::ZeroDimension);
+        assert_eq!(
+            Samples::new(&[1.0], 0).unwrap_err(),
+            SomError::ZeroDimension
+        );
         let v = [f32::NAN, f32::NAN, 1.0, 2.0];
         assert_eq!(
             Samples::with_missing(&v, 2).unwrap_err(),

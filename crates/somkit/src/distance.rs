@@ -29,7 +29,7 @@ pub enum VectorDistance {
 impl VectorDistance {
     /// The distance between `a` and `b` (same length).
     pub fn distance(&self, a: &[f32], b: &[f32]) -> f64 {
-        self.from_score(self.score(a, b))
+        self.distance_from_score(self.score(a, b))
     }
 
     /// A value that orders like the distance and is cheaper to compute: the squared
@@ -79,7 +79,7 @@ impl VectorDistance {
     }
 
     /// Turns a score back into a distance.
-    pub(crate) fn from_score(&self, score: f32) -> f64 {
+    pub(crate) fn distance_from_score(&self, score: f32) -> f64 {
         match self {
             VectorDistance::Euclidean => (score.max(0.0) as f64).sqrt(),
             _ => score as f64,
@@ -105,10 +105,21 @@ mod tests {
         let b = [2.0, 0.0, 3.0];
         assert!((VectorDistance::Euclidean.distance(&a, &b) - 5f64.sqrt()).abs() < 1e-6);
         assert_eq!(VectorDistance::Manhattan.distance(&a, &b), 3.0);
-        assert_eq!(VectorDistance::Chebyshev.distance(&[0.0, 0.0], &[-3.0, 1.0]), 3.0);
+        assert_eq!(
+            VectorDistance::Chebyshev.distance(&[0.0, 0.0], &[-3.0, 1.0]),
+            3.0
+        );
         assert!(VectorDistance::Cosine.distance(&[1.0, 0.0], &[0.0, 1.0]) - 1.0 < 1e-6);
-        assert!(VectorDistance::Cosine.distance(&[1.0, 1.0], &[2.0, 2.0]).abs() < 1e-6);
-        assert_eq!(VectorDistance::Cosine.distance(&[0.0, 0.0], &[2.0, 2.0]), 1.0);
+        assert!(
+            VectorDistance::Cosine
+                .distance(&[1.0, 1.0], &[2.0, 2.0])
+                .abs()
+                < 1e-6
+        );
+        assert_eq!(
+            VectorDistance::Cosine.distance(&[0.0, 0.0], &[2.0, 2.0]),
+            1.0
+        );
     }
 
     #[test]

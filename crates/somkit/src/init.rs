@@ -153,7 +153,10 @@ fn feature_means(data: &Samples) -> Vec<f32> {
 }
 
 /// Leading principal components of the data: (mean, [(eigenvalue, unit eigenvector)]).
-pub(crate) fn principal_components(data: &Samples, count: usize) -> (Vec<f32>, Vec<(f64, Vec<f64>)>) {
+pub(crate) fn principal_components(
+    data: &Samples,
+    count: usize,
+) -> (Vec<f32>, Vec<(f64, Vec<f64>)>) {
     let dim = data.dim();
     let n = data.len();
     let means = feature_means(data);
@@ -434,7 +437,8 @@ mod tests {
     fn uniform_init_stays_in_the_box() {
         let x = [0.0f32, 10.0, 1.0, 20.0, f32::NAN, 15.0];
         let data = Samples::with_missing(&x, 2).unwrap();
-        let som = Som::initialised(Grid::rectangular(5, 5).unwrap(), &data, &Init::Uniform, 1).unwrap();
+        let som =
+            Som::initialised(Grid::rectangular(5, 5).unwrap(), &data, &Init::Uniform, 1).unwrap();
         for w in som.codebook().chunks(2) {
             assert!((0.0..=1.0).contains(&w[0]) && (10.0..=20.0).contains(&w[1]));
         }

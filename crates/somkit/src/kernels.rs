@@ -28,7 +28,10 @@ fn combine(mut acc: [f32; LANES]) -> f32 {
 fn reduce_scalar(a: &[f32], b: &[f32], f: impl Fn(f32, f32, f32) -> f32) -> f32 {
     let split = a.len() / LANES * LANES;
     let mut acc = [0f32; LANES];
-    for (ca, cb) in a[..split].chunks_exact(LANES).zip(b[..split].chunks_exact(LANES)) {
+    for (ca, cb) in a[..split]
+        .chunks_exact(LANES)
+        .zip(b[..split].chunks_exact(LANES))
+    {
         for i in 0..LANES {
             acc[i] = f(ca[i], cb[i], acc[i]);
         }
@@ -191,6 +194,64 @@ pub(crate) fn squared_distance(a: &[f32], b: &[f32]) -> f32 {
     }
 }
 
+/// The row of `rows` (row-major, `x.len()` columns) nearest to `x` in squared euclidean
+/// distance, and that distance; ties go to the lowest row. Small dimensions get one tight
+/// loop instead of a call per row.
+pub(crate) fn nearest_row(x: &[f32], rows: &[f32], first_index: usize) -> (usize, f32) {
+    let dim = x.len();
+    if dim >= LANES {
+        let mut best = (first_index, f32::INFINITY);
+        for (k, w) in rows.chunks_exact(dim).enumerate() {
+            let s = squared_distance(x, w);
+            if s < best.1 {
+                best = (first_index + k, s);
+            }
+        }
+        best
+    } else {
+        nearest_row_small(x, rows, first_index)
+    }
+}
+
+#[multiversion(targets("x86_64+avx512f+avx512bw+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
+fn nearest_row_small(x: &[f32], rows: &[f32], first_index: usize) -> (usize, f32) {
+    // With fewer than 64 elements the lanes past the dimension hold zeros, and the 64-lane
+    // halving tree then equals the tree over the next power of two: same bits, less work.
+    match x.len().next_power_of_two() {
+        1 => scan_small::<1>(x, rows, first_index),
+        2 => scan_small::<2>(x, rows, first_index),
+        4 => scan_small::<4>(x, rows, first_index),
+        8 => scan_small::<8>(x, rows, first_index),
+        16 => scan_small::<16>(x, rows, first_index),
+        32 => scan_small::<32>(x, rows, first_index),
+        _ => scan_small::<64>(x, rows, first_index),
+    }
+}
+
+#[inline(always)]
+fn scan_small<const P: usize>(x: &[f32], rows: &[f32], first_index: usize) -> (usize, f32) {
+    let dim = x.len();
+    debug_assert!(dim <= P);
+    let mut best = (first_index, f32::INFINITY);
+    for (k, w) in rows.chunks_exact(dim).enumerate() {
+        let mut lanes = [0f32; P];
+        for c in 0..dim {
+            lanes[c] = fma_square_diff(x[c], w[c], 0.0);
+        }
+        let mut width = P / 2;
+        while width > 0 {
+            for i in 0..width {
+                lanes[i] += lanes[i + width];
+            }
+            width /= 2;
+        }
+        if lanes[0] < best.1 {
+            best = (first_index + k, lanes[0]);
+        }
+    }
+    best
+}
+
 /// w ← w + s·(x − w).
 #[multiversion(targets("x86_64+avx512f+avx512bw+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
 pub(crate) fn pull_towards(w: &mut [f32], x: &[f32], s: f32) {
@@ -254,11 +315,28 @@ mod tests {
     }
 
     #[test]
+    fn nearest_row_agrees_with_squared_distance() {
+        for dim in [1usize, 2, 3, 7, 63, 64, 65, 784] {
+            let x: Vec<f32> = (0..dim).map(|i| (i as f32 * 0.3).sin()).collect();
+            let rows: Vec<f32> = (0..40 * dim).map(|i| (i as f32 * 0.017).cos()).collect();
+            let (k, s) = nearest_row(&x, &rows, 5);
+            let want: Vec<f32> = rows.chunks(dim).map(|w| squared_distance(&x, w)).collect();
+            let min = want.iter().cloned().fold(f32::INFINITY, f32::min);
+            assert_eq!(s.to_bits(), min.to_bits(), "dim {dim}");
+            assert_eq!(k - 5, want.iter().position(|&v| v == min).unwrap());
+        }
+    }
+
+    #[test]
     fn kernels_match_plain_loops() {
         for n in [0usize, 1, 7, 16, 17, 40, 784] {
             let a: Vec<f32> = (0..n).map(|i| (i as f32 * 0.37).sin()).collect();
             let b: Vec<f32> = (0..n).map(|i| (i as f32 * 0.11).cos()).collect();
-            let d: f64 = a.iter().zip(&b).map(|(x, y)| (*x as f64) * (*y as f64)).sum();
+            let d: f64 = a
+                .iter()
+                .zip(&b)
+                .map(|(x, y)| (*x as f64) * (*y as f64))
+                .sum();
             assert!((dot(&a, &b) as f64 - d).abs() < 1e-4, "{n}");
             let s: f64 = a
                 .iter()

@@ -15,7 +15,7 @@ pub struct LabelVotes {
 impl LabelVotes {
     /// Votes from raw parts: `counts` holds `units × classes.len()` values.
     pub fn from_parts(classes: Vec<String>, counts: Vec<u64>) -> Option<Self> {
-        if classes.is_empty() || counts.len() % classes.len() != 0 {
+        if classes.is_empty() || !counts.len().is_multiple_of(classes.len()) {
             return None;
         }
         Some(LabelVotes { classes, counts })
@@ -79,7 +79,10 @@ mod tests {
     #[test]
     fn majority_and_ties() {
         let bmus = [0usize, 0, 0, 1, 1]
-            .map(|unit| Bmu { unit, distance: 0.0 })
+            .map(|unit| Bmu {
+                unit,
+                distance: 0.0,
+            })
             .to_vec();
         let v = LabelVotes::count(3, &bmus, &["b", "a", "b", "a", "b"]);
         assert_eq!(v.classes(), ["a", "b"]);

@@ -25,11 +25,11 @@ pub use data::{MissingPolicy, Samples};
 pub use distance::VectorDistance;
 pub use error::{Result, SomError};
 pub use grid::{Grid, Topology};
-pub use neighbourhood::{Kernel, Neighbourhood};
-pub use schedule::Schedule;
 pub use init::Init;
 pub use labels::LabelVotes;
 pub use metrics::Quality;
+pub use neighbourhood::{Kernel, Neighbourhood};
+pub use schedule::Schedule;
 pub use som::Som;
 pub use train::{
     EpochReport, Mode, Observer, Order, Record, TimeUnit, TrainConfig, TrainReport, Trainer,

@@ -45,7 +45,7 @@ impl Som {
             .enumerate()
             .with_min_len(256)
             .map(|(i, b)| {
-                let dist = self.distance().from_score(b.first_score);
+                let dist = self.distance().distance_from_score(b.first_score);
                 let te = (self.units() > 1
                     && !grid.are_neighbours(b.first as usize, b.second as usize))
                     as u64;
@@ -203,7 +203,10 @@ mod tests {
                         slow += h.weight_sq(d2, 1.3) * residual_sq(&data, i, som.weights(k));
                     }
                 }
-                assert!((fast - slow).abs() <= 1e-4 * slow, "{kernel:?}: {fast} vs {slow}");
+                assert!(
+                    (fast - slow).abs() <= 1e-4 * slow,
+                    "{kernel:?}: {fast} vs {slow}"
+                );
             }
         }
     }

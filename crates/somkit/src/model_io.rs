@@ -215,7 +215,10 @@ mod tests {
     fn every_corruption_is_detected() {
         let bytes = labelled_som().to_bytes();
         for cut in 0..bytes.len() {
-            assert!(Som::from_bytes(&bytes[..cut]).is_err(), "truncated at {cut}");
+            assert!(
+                Som::from_bytes(&bytes[..cut]).is_err(),
+                "truncated at {cut}"
+            );
         }
         for i in 0..bytes.len() {
             for bit in [0, 3, 7] {

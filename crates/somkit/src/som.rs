@@ -50,7 +50,12 @@ impl Som {
         if let Some(pos) = codebook.iter().position(|v| !v.is_finite()) {
             return Err(SomError::param(
                 "codebook",
-                format!("unit {} component {} = {}", pos / dim, pos % dim, codebook[pos]),
+                format!(
+                    "unit {} component {} = {}",
+                    pos / dim,
+                    pos % dim,
+                    codebook[pos]
+                ),
                 "every weight must be finite",
             ));
         }
@@ -167,7 +172,7 @@ impl Som {
             .into_iter()
             .map(|b| Bmu {
                 unit: b.first as usize,
-                distance: self.distance.from_score(b.first_score),
+                distance: self.distance.distance_from_score(b.first_score),
             })
             .collect())
     }
@@ -176,10 +181,11 @@ impl Som {
     pub fn bmu(&self, x: &[f32]) -> Result<Bmu> {
         let data = Samples::with_missing(x, x.len().max(1))?;
         self.check_dim(&data)?;
-        let (unit, score) = bmu::best_unit(x, self.codebook_ref(), self.distance, data.has_missing());
+        let (unit, score) =
+            bmu::best_unit(x, self.codebook_ref(), self.distance, data.has_missing());
         Ok(Bmu {
             unit,
-            distance: self.distance.from_score(score),
+            distance: self.distance.distance_from_score(score),
         })
     }
 
@@ -307,7 +313,9 @@ mod tests {
         let g = Grid::rectangular(100_000, 100_000).unwrap();
         let err = Som::allocate(g, 784, DEFAULT_MEMORY_LIMIT).unwrap_err();
         match err {
-            SomError::MapTooLarge { bytes, .. } => assert_eq!(bytes, 100_000u128 * 100_000 * 784 * 4),
+            SomError::MapTooLarge { bytes, .. } => {
+                assert_eq!(bytes, 100_000u128 * 100_000 * 784 * 4)
+            }
             e => panic!("{e}"),
         }
     }

@@ -11,12 +11,15 @@ use rayon::prelude::*;
 use super::{Order, TimeUnit, Trainer, MIN_SIGMA};
 use crate::bmu::best_unit;
 use crate::data::Samples;
+use crate::grid::{Grid, Topology};
 use crate::kernels;
+use crate::neighbourhood::Kernel;
 use crate::neighbourhood::WeightTable;
 use crate::som::Som;
 
-/// Units × dimension per update above which the update runs in parallel.
-const PARALLEL_UPDATE_WORK: usize = 1 << 16;
+/// Units × dimension per update above which the update runs in parallel (below it,
+/// waking a second thread costs more than it saves).
+const PARALLEL_UPDATE_WORK: usize = 1 << 20;
 /// Progress is reported every this many samples.
 const PROGRESS_EVERY: usize = 1024;
 
@@ -51,6 +54,9 @@ pub(super) fn epoch(
     let sigma_per_epoch = config.time_unit == TimeUnit::Epoch;
     let mut table_sigma = f64::NAN;
     let mut table = WeightTable::new(config.neighbourhood, 1.0, 0.0);
+    let separable = grid.topology() == Topology::Rectangular
+        && config.neighbourhood.kernel() == Kernel::Gaussian;
+    let (mut axis_rows, mut axis_cols) = (vec![0f32; grid.rows()], vec![0f32; grid.cols()]);
     for (step, &i) in order.iter().enumerate() {
         let (t, total) = trainer.time(epoch, step, n);
         lr = config.learning_rate.value(t, total);
@@ -66,17 +72,30 @@ pub(super) fn epoch(
         // Collect the support's weights first; visiting the grid costs no D.
         touched.clear();
         let neighbourhood = &config.neighbourhood;
-        grid.for_each_within(winner, radius, |k, d2| {
-            let h = if sigma_per_epoch {
-                table.weight_sq(d2)
-            } else {
-                neighbourhood.weight_sq(d2, sigma) as f32
-            };
-            if h != 0.0 {
-                weights[k] = h;
-                touched.push(k);
+        if separable && radius >= diameter && !sigma_per_epoch {
+            // h = g(Δrow)·g(Δcol): rows + cols exponentials instead of one per unit.
+            separable_weights(&grid, winner, sigma, &mut axis_rows, &mut axis_cols);
+            let cols = grid.cols();
+            for (k, w) in weights.iter_mut().enumerate() {
+                let h = axis_rows[k / cols] * axis_cols[k % cols];
+                if h != 0.0 {
+                    *w = h;
+                    touched.push(k);
+                }
             }
-        });
+        } else {
+            grid.for_each_within(winner, radius, |k, d2| {
+                let h = if sigma_per_epoch {
+                    table.weight_sq(d2)
+                } else {
+                    neighbourhood.weight_sq(d2, sigma) as f32
+                };
+                if h != 0.0 {
+                    weights[k] = h;
+                    touched.push(k);
+                }
+            });
+        }
         let alpha = lr as f32;
         if touched.len() * dim >= PARALLEL_UPDATE_WORK {
             let weights = &weights;
@@ -108,6 +127,24 @@ pub(super) fn epoch(
         }
     }
     (lr, sigma)
+}
+
+/// The gaussian's factors along each axis for a winner: g(Δ) = exp(−Δ²/(2σ²)), with
+/// wrapped Δ on toroidal grids.
+fn separable_weights(grid: &Grid, winner: usize, sigma: f64, rows: &mut [f32], cols: &mut [f32]) {
+    let (wr, wc) = grid.coords(winner);
+    let fill = |axis: &mut [f32], centre: usize| {
+        let n = axis.len();
+        for (i, g) in axis.iter_mut().enumerate() {
+            let mut d = i.abs_diff(centre) as f64;
+            if grid.is_toroidal() {
+                d = d.min(n as f64 - d);
+            }
+            *g = (-(d * d) / (2.0 * sigma * sigma)).exp() as f32;
+        }
+    };
+    fill(rows, wr);
+    fill(cols, wc);
 }
 
 #[inline]

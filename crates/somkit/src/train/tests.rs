@@ -203,7 +203,11 @@ fn online_with_a_cutoff_leaves_far_units_alone() {
     // Make unit 0 the winner.
     som.codebook_mut()[0] = 0.5;
     let trainer = TrainConfig::online(1)
-        .neighbourhood(Neighbourhood::new(Kernel::Gaussian).with_cutoff(2.0).unwrap())
+        .neighbourhood(
+            Neighbourhood::new(Kernel::Gaussian)
+                .with_cutoff(2.0)
+                .unwrap(),
+        )
         .radius(Schedule::constant(1.0))
         .learning_rate(Schedule::constant(0.5))
         .check(&grid)
@@ -283,7 +287,12 @@ fn results_do_not_depend_on_the_thread_count() {
         };
         let one = run(1);
         let two = run(2);
-        assert_eq!(one.codebook(), two.codebook(), "{:?}", trainer.config().mode);
+        assert_eq!(
+            one.codebook(),
+            two.codebook(),
+            "{:?}",
+            trainer.config().mode
+        );
     }
 }
 
@@ -299,8 +308,12 @@ fn resuming_gives_the_same_map() {
         let mut whole = start.clone();
         trainer.train(&mut whole, &data, &mut ()).unwrap();
         let mut split = start.clone();
-        trainer.train_epochs(&mut split, &data, 0..2, &mut ()).unwrap();
-        trainer.train_epochs(&mut split, &data, 2..6, &mut ()).unwrap();
+        trainer
+            .train_epochs(&mut split, &data, 0..2, &mut ())
+            .unwrap();
+        trainer
+            .train_epochs(&mut split, &data, 2..6, &mut ())
+            .unwrap();
         assert_eq!(whole.codebook(), split.codebook());
     }
 }
