@@ -51,24 +51,53 @@ impl Rand {
     }
 }
 
-/// A smooth colour field over the grid: something like a trained colour map.
-fn colour_field(grid: &Grid) -> Vec<[f64; 3]> {
-    let (rows, cols) = (grid.rows() as f64, grid.cols() as f64);
-    (0..grid.len())
-        .map(|u| {
-            let (r, c) = grid.coords(u);
-            let (y, x) = (r as f64 / (rows - 1.0), c as f64 / (cols - 1.0));
-            [
-                0.5 + 0.5 * (PI * x).cos() * (1.0 - 0.4 * y),
-                0.5 + 0.5 * (PI * y).cos() * (0.6 + 0.4 * x),
-                0.5 + 0.5 * (PI * (x + y) / 2.0).sin() * 0.9 - 0.3 * x * y,
-            ]
+/// A colour map trained the classic way: a small online SOM on random colours and the 16
+/// named ones, starting from mid-grey. Returns the codebook after each of `epochs` epochs
+/// (index 0 is the start).
+fn train_colours(grid: &Grid, epochs: usize, rng: &mut Rand) -> Vec<Vec<[f64; 3]>> {
+    let mut w: Vec<[f64; 3]> = (0..grid.len())
+        .map(|_| {
+            let mut c = [0.5; 3];
+            c.iter_mut().for_each(|v| *v += 0.1 * (rng.next() - 0.5));
+            c
         })
-        .collect()
+        .collect();
+    let mut history = vec![w.clone()];
+    let per_epoch = 300;
+    let total = (epochs * per_epoch) as f64;
+    let sigma0 = grid.rows().max(grid.cols()) as f64 / 2.0;
+    for e in 0..epochs {
+        for i in 0..per_epoch {
+            let t = (e * per_epoch + i) as f64 / total;
+            let x = if rng.next() < 0.3 {
+                NAMED[(rng.next() * 16.0) as usize % 16].1
+            } else {
+                [rng.next(), rng.next(), rng.next()]
+            };
+            let bmu = (0..w.len())
+                .min_by(|&a, &b| dist(&w[a], &x).total_cmp(&dist(&w[b], &x)))
+                .unwrap();
+            let alpha = 0.5 * (1.0 - t) + 0.01;
+            let sigma = sigma0 * (1.0 - t) + 0.6;
+            for (u, wu) in w.iter_mut().enumerate() {
+                let d = grid.distance(bmu, u);
+                let h = alpha * (-d * d / (2.0 * sigma * sigma)).exp();
+                for k in 0..3 {
+                    wu[k] += h * (x[k] - wu[k]);
+                }
+            }
+        }
+        history.push(w.clone());
+    }
+    history
 }
 
 fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
 }
 
 /// Each named colour on the unit nearest to it.
@@ -95,10 +124,35 @@ fn u_matrix(grid: &Grid, field: &[[f64; 3]]) -> Vec<f64> {
 
 /// Acklam's approximation of the standard normal quantile function.
 fn normal_quantile(p: f64) -> f64 {
-    let a = [-39.696_830_286_653_76, 220.946_098_424_520_5, -275.928_510_446_969, 138.357_751_867_269, -30.664_798_066_147_16, 2.506_628_277_459_239];
-    let b = [-54.476_098_798_224_06, 161.585_836_858_040_9, -155.698_979_859_886_6, 66.801_311_887_719_72, -13.280_681_552_885_72];
-    let c = [-0.007_784_894_002_430_293, -0.322_396_458_041_136_5, -2.400_758_277_161_838, -2.549_732_539_343_734, 4.374_664_141_464_968, 2.938_163_982_698_783];
-    let d = [0.007_784_695_709_041_462, 0.322_467_129_070_039_8, 2.445_134_137_142_996, 3.754_408_661_907_416];
+    let a = [
+        -39.696_830_286_653_76,
+        220.946_098_424_520_5,
+        -275.928_510_446_969,
+        138.357_751_867_269,
+        -30.664_798_066_147_16,
+        2.506_628_277_459_239,
+    ];
+    let b = [
+        -54.476_098_798_224_06,
+        161.585_836_858_040_9,
+        -155.698_979_859_886_6,
+        66.801_311_887_719_72,
+        -13.280_681_552_885_72,
+    ];
+    let c = [
+        -0.007_784_894_002_430_293,
+        -0.322_396_458_041_136_5,
+        -2.400_758_277_161_838,
+        -2.549_732_539_343_734,
+        4.374_664_141_464_968,
+        2.938_163_982_698_783,
+    ];
+    let d = [
+        0.007_784_695_709_041_462,
+        0.322_467_129_070_039_8,
+        2.445_134_137_142_996,
+        3.754_408_661_907_416,
+    ];
     let tail = |q: f64| {
         (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5])
             / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0)
@@ -131,21 +185,27 @@ fn main() -> Result<()> {
 
         // 1. Colour maps on rectangular and hexagonal 15 x 15 grids.
         for (name, grid) in [
-            ("colours_rect", Grid::rectangular(15, 15).unwrap()),
-            ("colours_hex", Grid::hexagonal(15, 15).unwrap()),
+            ("rectangular", Grid::rectangular(15, 15).unwrap()),
+            ("hexagonal", Grid::hexagonal(15, 15).unwrap()),
         ] {
-            let field = colour_field(&grid);
+            let field = train_colours(&grid, 10, &mut rng).pop().unwrap();
             let labels = named_labels(&field);
             let options = MapOptions {
-                title: format!("Colour map, {name} 15 x 15"),
+                title: format!("16 named colours on a {name} 15 x 15 map"),
                 ..MapOptions::default()
             };
-            draw_colour_map(file(name), &grid, &field, &labels, &options)?;
+            draw_colour_map(
+                file(&format!("colours_{name}")),
+                &grid,
+                &field,
+                &labels,
+                &options,
+            )?;
         }
 
         // 2. U-matrix and hit map.
         let hex = Grid::hexagonal(15, 15).unwrap();
-        let field = colour_field(&hex);
+        let field = train_colours(&hex, 10, &mut rng).pop().unwrap();
         let um = u_matrix(&hex, &field);
         draw_heat_map(
             file("u_matrix"),
@@ -180,14 +240,28 @@ fn main() -> Result<()> {
         )?;
 
         // 3. Component planes of a 6-feature codebook.
-        let names = ["red", "green", "blue", "brightness", "saturation", "x position"];
+        let names = [
+            "red",
+            "green",
+            "blue",
+            "brightness",
+            "saturation",
+            "x position",
+        ];
         let codebook: Vec<f64> = field
             .iter()
             .enumerate()
             .flat_map(|(u, c)| {
                 let max = c.iter().cloned().fold(f64::MIN, f64::max);
                 let min = c.iter().cloned().fold(f64::MAX, f64::min);
-                [c[0], c[1], c[2], (c[0] + c[1] + c[2]) / 3.0, max - min, hex.position(u).0]
+                [
+                    c[0],
+                    c[1],
+                    c[2],
+                    (c[0] + c[1] + c[2]) / 3.0,
+                    max - min,
+                    hex.position(u).0,
+                ]
             })
             .collect();
         draw_component_planes(
@@ -207,12 +281,19 @@ fn main() -> Result<()> {
         let mut mosaic = Vec::with_capacity(grid.len() * 784);
         for u in 0..grid.len() {
             let (r, c) = grid.coords(u);
-            let (cy, cx) = (6.0 + 1.6 * r as f64, 6.0 + 1.6 * c as f64);
-            let sigma = 2.5 + 0.25 * ((r + c) % 5) as f64;
+            // A ring whose centre, radius and thickness drift across the map, plus a stroke.
+            let (cy, cx) = (9.0 + r as f64, 9.0 + c as f64);
+            let radius = 3.0 + 0.5 * r as f64;
+            let angle = PI * c as f64 / 10.0;
             for i in 0..28 {
                 for j in 0..28 {
-                    let d2 = (i as f64 - cy).powi(2) + (j as f64 - cx).powi(2);
-                    mosaic.push((-d2 / (2.0 * sigma * sigma)).exp() as f32);
+                    let (dy, dx) = (i as f64 - cy, j as f64 - cx);
+                    let ring = (-(((dy * dy + dx * dx).sqrt() - radius).powi(2)) / 2.0).exp();
+                    let along = dx * angle.cos() + dy * angle.sin();
+                    let across = -dx * angle.sin() + dy * angle.cos();
+                    let stroke =
+                        (-across * across / 1.5).exp() * if along.abs() < 9.0 { 1.0 } else { 0.0 };
+                    mosaic.push((ring.max(0.8 * stroke)) as f32);
                 }
             }
         }
@@ -228,11 +309,15 @@ fn main() -> Result<()> {
         )?;
 
         // 5. Curves: quality per epoch (log y) and epochs to zero TE vs learning rate.
-        let qe: Vec<f64> = (0..30).map(|e| 0.05 + 0.6 * (-(e as f64) / 6.0).exp()).collect();
+        let qe: Vec<f64> = (0..30)
+            .map(|e| 0.05 + 0.6 * (-(e as f64) / 6.0).exp())
+            .collect();
         let te: Vec<f64> = (0..30)
             .map(|e| (0.4 * (-(e as f64) / 4.0).exp() - 0.002).max(0.0))
             .collect();
-        let loss: Vec<f64> = (0..30).map(|e| 2.0 + 20.0 * (-(e as f64) / 8.0).exp()).collect();
+        let loss: Vec<f64> = (0..30)
+            .map(|e| 2.0 + 20.0 * (-(e as f64) / 8.0).exp())
+            .collect();
         draw_curves(
             file("curves"),
             &[
@@ -250,7 +335,10 @@ fn main() -> Result<()> {
         )?;
         let rates: [f64; 8] = [0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.8];
         let epochs = |k: f64| -> Vec<(f64, f64)> {
-            rates.iter().map(|&a| (a, (k / a.sqrt() + 2.0).round())).collect()
+            rates
+                .iter()
+                .map(|&a| (a, (k / a.sqrt() + 2.0).round()))
+                .collect()
         };
         draw_curves(
             file("epochs_vs_rate"),
@@ -281,7 +369,10 @@ fn main() -> Result<()> {
                         let f = s as f64 / 20.0;
                         let g = 1.0 - (1.0 - f).powi(3);
                         let wobble = 0.06 * (PI * f).sin();
-                        (rx + (tx - rx) * g + wobble * (ty - ry), ry + (ty - ry) * g - wobble * (tx - rx))
+                        (
+                            rx + (tx - rx) * g + wobble * (ty - ry),
+                            ry + (ty - ry) * g - wobble * (tx - rx),
+                        )
                     })
                     .collect()
             })
@@ -289,7 +380,9 @@ fn main() -> Result<()> {
         let cost: f64 = robots
             .iter()
             .zip(assigned)
-            .map(|(&(rx, ry), t)| ((rx - targets[t].0).powi(2) + (ry - targets[t].1).powi(2)).sqrt())
+            .map(|(&(rx, ry), t)| {
+                ((rx - targets[t].0).powi(2) + (ry - targets[t].1).powi(2)).sqrt()
+            })
             .sum();
         draw_assignment(
             file("assignment"),
@@ -309,8 +402,9 @@ fn main() -> Result<()> {
         let counts: Vec<u64> = (0..60)
             .map(|i| {
                 let x = 10.3 + 0.6 * i as f64;
-                (5040.0 * 0.6 / (5.172 * (2.0 * PI).sqrt()) * (-(x - 26.84f64).powi(2) / (2.0 * 5.172 * 5.172)).exp())
-                    .round() as u64
+                (5040.0 * 0.6 / (5.172 * (2.0 * PI).sqrt())
+                    * (-(x - 26.84f64).powi(2) / (2.0 * 5.172 * 5.172)).exp())
+                .round() as u64
             })
             .collect();
         draw_histogram(
@@ -349,20 +443,24 @@ fn main() -> Result<()> {
 
         // 9. Snapshot strip: random start, after one epoch, end.
         let grid = Grid::rectangular(15, 15).unwrap();
-        let end = colour_field(&grid);
-        let start: Vec<[f64; 3]> = (0..grid.len()).map(|_| [rng.next(), rng.next(), rng.next()]).collect();
-        let mid: Vec<[f64; 3]> = start
-            .iter()
-            .zip(&end)
-            .map(|(s, e)| [0.35 * s[0] + 0.65 * e[0], 0.35 * s[1] + 0.65 * e[1], 0.35 * s[2] + 0.65 * e[2]])
-            .collect();
+        let history = train_colours(&grid, 10, &mut rng);
+        let (start, mid, end) = (&history[0], &history[1], &history[10]);
         draw_snapshot_strip(
             file("snapshots"),
             &grid,
             &[
-                Snapshot { caption: "epoch 0", colours: &start },
-                Snapshot { caption: "epoch 1", colours: &mid },
-                Snapshot { caption: "end (epoch 30)", colours: &end },
+                Snapshot {
+                    caption: "start",
+                    colours: start,
+                },
+                Snapshot {
+                    caption: "after epoch 1",
+                    colours: mid,
+                },
+                Snapshot {
+                    caption: "after epoch 10",
+                    colours: end,
+                },
             ],
             &StripOptions {
                 title: "Training the colour map".into(),

@@ -7,12 +7,13 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use crate::axes::{finite_range, y_label_width};
+use crate::axes::{check_drawable, finite_range, y_label_width};
 use crate::error::{Result, VizError};
+use crate::layout::{inset, split_h, ChartFrame};
 use crate::legend::{draw_legend, legend_width, Swatch};
 use crate::output::{render, Scene};
 use crate::palette::{self, INK};
-use crate::text::{draw_title, font, label_size, tick_formatter, title_size};
+use crate::text::{axis_formatter, draw_title, font, label_size, title_size};
 use crate::validate;
 
 /// Options of [`draw_assignment`].
@@ -55,8 +56,9 @@ const LINK: RGBColor = RGBColor(90, 90, 90);
 ///
 /// `assigned` holds one target index per robot, or is empty for no lines; `trajectories`
 /// holds one polyline per robot, or is empty. Fails when there are no robots or no
-/// targets, a coordinate is not finite, `assigned` or `trajectories` has neither 0 nor K
-/// entries, or an assigned target is not below M.
+/// targets, a coordinate is not finite (or beyond ±[`COORD_LIMIT`](crate::COORD_LIMIT)),
+/// `assigned` or `trajectories` has neither 0 nor K entries, or an assigned target is not
+/// below M.
 pub fn draw_assignment(
     path: impl AsRef<Path>,
     robots: &[(f64, f64)],
@@ -71,17 +73,27 @@ pub fn draw_assignment(
     validate::finite("targets", targets.iter().flat_map(|p| [p.0, p.1]))?;
     if !assigned.is_empty() {
         validate::length("assigned", robots.len(), assigned.len())?;
-        if let Some((robot, &t)) = assigned.iter().enumerate().find(|(_, &t)| t >= targets.len()) {
+        if let Some((robot, &t)) = assigned
+            .iter()
+            .enumerate()
+            .find(|(_, &t)| t >= targets.len())
+        {
             return Err(VizError::InvalidInput {
                 what: "assigned",
-                reason: format!("robot {robot} is assigned target {t}, but there are {} targets", targets.len()),
+                reason: format!(
+                    "robot {robot} is assigned target {t}, but there are {} targets",
+                    targets.len()
+                ),
             });
         }
     }
+    check_drawable("robots", robots.iter().flat_map(|p| [p.0, p.1]))?;
+    check_drawable("targets", targets.iter().flat_map(|p| [p.0, p.1]))?;
     if !trajectories.is_empty() {
         validate::length("trajectories", robots.len(), trajectories.len())?;
         for path in trajectories {
             validate::finite("trajectories", path.iter().flat_map(|p| [p.0, p.1]))?;
+            check_drawable("trajectories", path.iter().flat_map(|p| [p.0, p.1]))?;
         }
     }
     if let Some(c) = options.cost {
@@ -110,7 +122,11 @@ fn title_with_cost(title: &str, cost: Option<f64>) -> String {
     match cost {
         None => title.to_string(),
         Some(c) => {
-            let c = if c.abs() < 1e6 { format!("{c:.2}") } else { format!("{c:.3e}") };
+            let c = if c.abs() < 1e6 {
+                format!("{c:.2}")
+            } else {
+                format!("{c:.3e}")
+            };
             if title.is_empty() {
                 format!("cost {c}")
             } else {
@@ -139,7 +155,10 @@ impl AssignmentScene<'_> {
             entries.push((Swatch::Line(palette::path(i)), format!("path R{i}")));
         }
         if shown < k {
-            entries.push((Swatch::Line(RGBColor(200, 200, 200)), format!("+{} more paths", k - shown)));
+            entries.push((
+                Swatch::Line(RGBColor(200, 200, 200)),
+                format!("+{} more paths", k - shown),
+            ));
         }
         entries
     }
@@ -155,7 +174,11 @@ impl AssignmentScene<'_> {
         let (x0, x1) = finite_range(all().map(|p| p.0)).unwrap_or((0.0, 1.0));
         let (y0, y1) = finite_range(all().map(|p| p.1)).unwrap_or((0.0, 1.0));
         let span = (x1 - x0).max(y1 - y0);
-        let pad = if span > 0.0 { span * 0.07 } else { 0.5_f64.max(x0.abs().max(y0.abs()) * 0.1) };
+        let pad = if span > 0.0 {
+            span * 0.07
+        } else {
+            0.5_f64.max(x0.abs().max(y0.abs()) * 0.1)
+        };
         ((x0 - pad, x1 + pad), (y0 - pad, y1 + pad))
     }
 }
@@ -171,19 +194,20 @@ impl Scene for AssignmentScene<'_> {
         let legend_text = text * 0.85;
         let (bw, _) = body.dim_in_pixel();
         let lw = (legend_width(&body, &labels, legend_text) + 16).min(bw / 3);
-        let (chart_area, legend_area) = body.split_horizontally(bw - lw);
+        let (chart_area, legend_area) = split_h(&body, bw.saturating_sub(lw));
 
         let ((x0, x1), (y0, y1)) = self.data_range();
-        let fmt = tick_formatter(x0.min(y0), x1.max(y1), 8);
-        let samples = vec![fmt(&y0), fmt(&y1), fmt(&((y0 + y1) / 2.0))];
+        let fmt = axis_formatter(y0, y1, 8);
+        let samples: Vec<String> = [y0, y1, (y0 + y1) / 2.0].iter().map(&fmt).collect();
         let ylw = y_label_width(&chart_area, &samples, text);
-        let builder = || {
-            let mut b = ChartBuilder::on(&chart_area);
-            b.margin(((text * 0.8) as u32).max(8))
-                .x_label_area_size((text * 3.2) as u32)
-                .y_label_area_size(ylw);
-            b
-        };
+        let frame = ChartFrame {
+            margin: ((text * 0.8) as u32).max(8),
+            right: 0,
+            x_area: (text * 3.2) as u32,
+            y_area: ylw,
+        }
+        .fit(chart_area.dim_in_pixel());
+        let builder = || frame.builder(&chart_area);
         // Measure the plotting area, then widen the shorter data span to equal scale.
         let (pw, ph) = builder()
             .build_cartesian_2d(x0..x1, y0..y1)?
@@ -194,7 +218,8 @@ impl Scene for AssignmentScene<'_> {
         let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
         let (hx, hy) = (per_px * f64::from(pw) / 2.0, per_px * f64::from(ph) / 2.0);
         let (x0, x1, y0, y1) = (cx - hx, cx + hx, cy - hy, cy + hy);
-        let fmt = tick_formatter(x0.min(y0), x1.max(y1), 8);
+        let x_fmt = axis_formatter(x0, x1, 8);
+        let y_fmt = axis_formatter(y0, y1, 8);
         let mut chart = builder().build_cartesian_2d(x0..x1, y0..y1)?;
         chart
             .configure_mesh()
@@ -202,8 +227,8 @@ impl Scene for AssignmentScene<'_> {
             .y_desc("y")
             .x_labels(8)
             .y_labels(8)
-            .x_label_formatter(&fmt)
-            .y_label_formatter(&fmt)
+            .x_label_formatter(&x_fmt)
+            .y_label_formatter(&y_fmt)
             .label_style(font(text * 0.85).color(&INK))
             .axis_desc_style(font(text).color(&INK))
             .axis_style(INK)
@@ -227,7 +252,8 @@ impl Scene for AssignmentScene<'_> {
         }
         let mark = (f64::from(o.size.0.min(o.size.1)) * 0.009).clamp(3.0, 10.0) as i32;
         chart.draw_series(self.targets.iter().map(|&p| {
-            EmptyElement::at(p) + Rectangle::new([(-mark, -mark), (mark, mark)], palette::TARGET.filled())
+            EmptyElement::at(p)
+                + Rectangle::new([(-mark, -mark), (mark, mark)], palette::TARGET.filled())
         }))?;
         chart.draw_series(
             self.robots
@@ -237,8 +263,12 @@ impl Scene for AssignmentScene<'_> {
         if o.labels {
             let small = text * 0.8;
             let off = mark + 2;
-            let robot_style = font(small).color(&ROBOT_TEXT).pos(Pos::new(HPos::Right, VPos::Bottom));
-            let target_style = font(small).color(&TARGET_TEXT).pos(Pos::new(HPos::Left, VPos::Top));
+            let robot_style = font(small)
+                .color(&ROBOT_TEXT)
+                .pos(Pos::new(HPos::Right, VPos::Bottom));
+            let target_style = font(small)
+                .color(&TARGET_TEXT)
+                .pos(Pos::new(HPos::Left, VPos::Top));
             chart.draw_series(self.robots.iter().enumerate().map(|(i, &p)| {
                 EmptyElement::at(p) + Text::new(format!("R{i}"), (-off, -off), robot_style.clone())
             }))?;
@@ -246,7 +276,7 @@ impl Scene for AssignmentScene<'_> {
                 EmptyElement::at(p) + Text::new(format!("T{j}"), (off, off), target_style.clone())
             }))?;
         }
-        let legend_area = legend_area.margin((text * 0.8) as u32 + 4, 0, 8, 8);
+        let legend_area = inset(&legend_area, (text * 0.8) as u32 + 4, 0, 8, 8);
         draw_legend(&legend_area, &entries, legend_text)
     }
 }

@@ -78,7 +78,8 @@ impl Colormap {
         let i = (pos.floor() as usize).min(anchors.len() - 2);
         let f = pos - i as f64;
         let (a, b) = (anchors[i], anchors[i + 1]);
-        let mix = |k: usize| (f64::from(a[k]) + f * (f64::from(b[k]) - f64::from(a[k]))).round() as u8;
+        let mix =
+            |k: usize| (f64::from(a[k]) + f * (f64::from(b[k]) - f64::from(a[k]))).round() as u8;
         [mix(0), mix(1), mix(2)]
     }
 }
@@ -108,7 +109,7 @@ impl Normaliser {
     /// Where `v` falls in the range, clamped to [0, 1]; 0.5 when the range is a point.
     pub fn unit(&self, v: f64) -> f64 {
         let span = self.hi - self.lo;
-        if !(span > 0.0) || !span.is_finite() {
+        if !span.is_finite() || span <= 0.0 {
             0.5
         } else {
             ((v - self.lo) / span).clamp(0.0, 1.0)
@@ -120,7 +121,11 @@ impl Normaliser {
         if self.hi > self.lo {
             (self.lo, self.hi)
         } else {
-            let pad = if self.lo == 0.0 { 0.5 } else { self.lo.abs() * 0.05 };
+            let pad = if self.lo == 0.0 {
+                0.5
+            } else {
+                self.lo.abs() * 0.05
+            };
             (self.lo - pad, self.hi + pad)
         }
     }

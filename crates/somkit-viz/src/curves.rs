@@ -9,12 +9,16 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::axes::{finite_range, log_tick, padded, padded_log, y_label_width, Corner};
+use crate::axes::{
+    densify, drawable, finite_range, legend_box, padded, padded_log, resolve_corner, y_label_width,
+    Corner, LogAxis,
+};
 use crate::error::{Result, VizError};
+use crate::layout::ChartFrame;
 use crate::output::{render, Scene};
 use crate::palette::{self, INK};
 use crate::scalar::Scalar;
-use crate::text::{draw_title, font, label_size, tick_formatter, title_size};
+use crate::text::{axis_formatter, draw_title, font, label_size, title_size};
 use crate::validate;
 
 /// One named curve.
@@ -78,21 +82,29 @@ impl Default for CurveOptions {
             log_x: false,
             log_y: false,
             markers: true,
-            legend: Corner::UpperRight,
+            legend: Corner::Auto,
         }
     }
 }
 
 /// Draws `series` on one chart, each in its own colour, with a legend.
 ///
-/// Points with a non-finite coordinate (or a non-positive one on a log axis) are skipped
-/// and break the line there. Fails when there are no series, or no drawable point at all.
-pub fn draw_curves(path: impl AsRef<Path>, series: &[Series], options: &CurveOptions) -> Result<()> {
+/// Points with a non-finite coordinate, one beyond ±[`COORD_LIMIT`](crate::COORD_LIMIT),
+/// or a non-positive one on a log axis are skipped and break the line there. Fails when there are no series, or no drawable point at all.
+pub fn draw_curves(
+    path: impl AsRef<Path>,
+    series: &[Series],
+    options: &CurveOptions,
+) -> Result<()> {
     validate::non_empty("series", series.len())?;
-    let ok = |&(x, y): &(f64, f64)| {
-        x.is_finite() && y.is_finite() && (!options.log_x || x > 0.0) && (!options.log_y || y > 0.0)
+    let ok = |&(x, y): &(f64, f64)| drawable(x, options.log_x) && drawable(y, options.log_y);
+    let drawable = |s: &Series| {
+        s.points
+            .iter()
+            .filter(|p| ok(p))
+            .copied()
+            .collect::<Vec<_>>()
     };
-    let drawable = |s: &Series| s.points.iter().filter(|p| ok(p)).copied().collect::<Vec<_>>();
     let all: Vec<(f64, f64)> = series.iter().flat_map(drawable).collect();
     let (Some(xr), Some(yr)) = (
         finite_range(all.iter().map(|p| p.0)),
@@ -102,8 +114,16 @@ pub fn draw_curves(path: impl AsRef<Path>, series: &[Series], options: &CurveOpt
             what: "series (no drawable point)",
         });
     };
-    let xr = if options.log_x { padded_log(xr) } else { padded(xr, 0.03) };
-    let yr = if options.log_y { padded_log(yr) } else { padded(yr, 0.06) };
+    let xr = if options.log_x {
+        padded_log(xr)
+    } else {
+        padded(xr, 0.03)
+    };
+    let yr = if options.log_y {
+        padded_log(yr)
+    } else {
+        padded(yr, 0.06)
+    };
     // Split every series at skipped points.
     let pieces = series
         .iter()
@@ -130,6 +150,12 @@ pub fn draw_curves(path: impl AsRef<Path>, series: &[Series], options: &CurveOpt
     render(path.as_ref(), options.size, &scene)
 }
 
+/// Label count, light lines per label and formatter of one axis.
+type AxisTicks = (usize, usize, Box<dyn Fn(&f64) -> String>);
+
+/// The same, borrowed.
+type TickSpec<'f> = (usize, usize, &'f dyn Fn(&f64) -> String);
+
 struct CurveScene<'a> {
     series: &'a [Series],
     /// Runs of drawable points of every series.
@@ -143,25 +169,41 @@ impl Scene for CurveScene<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
         let o = self.options;
         let body = draw_title(root, &o.title, title_size(o.size))?;
-        let (x0, x1) = self.xr;
-        let (y0, y1) = self.yr;
+        let (xt, yt) = (self.ticks(self.xr, o.log_x), self.ticks(self.yr, o.log_y));
+        let lin = |(lo, hi): (f64, f64)| RangedCoordf64::from(lo..hi);
+        let log = |(lo, hi): (f64, f64)| LogAxis::new(lo, hi);
+        let (xt, yt) = ((xt.0, xt.1, &*xt.2), (yt.0, yt.1, &*yt.2));
         match (o.log_x, o.log_y) {
-            (false, false) => self.chart(&body, RangedCoordf64::from(x0..x1), RangedCoordf64::from(y0..y1)),
-            (true, false) => self.chart::<_, LogCoord<f64>, RangedCoordf64>(
-                &body, (x0..x1).log_scale().into(), RangedCoordf64::from(y0..y1)),
-            (false, true) => self.chart::<_, RangedCoordf64, LogCoord<f64>>(
-                &body, RangedCoordf64::from(x0..x1), (y0..y1).log_scale().into()),
-            (true, true) => self.chart::<_, LogCoord<f64>, LogCoord<f64>>(
-                &body,
-                (x0..x1).log_scale().into(),
-                (y0..y1).log_scale().into(),
-            ),
+            (false, false) => self.plot(&body, lin(self.xr), lin(self.yr), xt, yt),
+            (true, false) => self.plot(&body, log(self.xr), lin(self.yr), xt, yt),
+            (false, true) => self.plot(&body, lin(self.xr), log(self.yr), xt, yt),
+            (true, true) => self.plot(&body, log(self.xr), log(self.yr), xt, yt),
         }
     }
 }
 
 impl CurveScene<'_> {
-    fn chart<DB, X, Y>(&self, area: &DrawingArea<DB, Shift>, x: X, y: Y) -> Result<()>
+    /// Label count, light lines and formatter of an axis over `range`.
+    fn ticks(&self, (lo, hi): (f64, f64), log: bool) -> AxisTicks {
+        if log {
+            let axis = LogAxis::new(lo, hi);
+            let (count, light) = (axis.label_count(), axis.light_lines());
+            (count, light, Box::new(move |v: &f64| axis.label(*v)))
+        } else {
+            (10, 8, Box::new(axis_formatter(lo, hi, 10)))
+        }
+    }
+
+    /// Draws the chart on the given axes; each tick spec is (label count, light lines per
+    /// label, formatter).
+    fn plot<DB, X, Y>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        x: X,
+        y: Y,
+        (x_count, x_light, fmt_x): TickSpec<'_>,
+        (y_count, y_light, fmt_y): TickSpec<'_>,
+    ) -> Result<()>
     where
         DB: DrawingBackend,
         X: Ranged<ValueType = f64> + ValueFormatter<f64>,
@@ -169,29 +211,25 @@ impl CurveScene<'_> {
     {
         let o = self.options;
         let text = label_size(o.size);
-        let x_fmt = tick_formatter(self.xr.0, self.xr.1, 10);
-        let y_fmt = tick_formatter(self.yr.0, self.yr.1, 10);
-        let fmt_x = |v: &f64| if o.log_x { log_tick(*v) } else { x_fmt(v) };
-        let fmt_y = |v: &f64| if o.log_y { log_tick(*v) } else { y_fmt(v) };
-        let samples: Vec<String> = y
-            .key_points(10)
-            .iter()
-            .map(fmt_y)
-            .collect();
-        let mut chart = ChartBuilder::on(area)
-            .margin(((text * 0.8) as u32).max(8))
-            .margin_right((text * 1.6) as u32)
-            .x_label_area_size((text * 3.2) as u32)
-            .y_label_area_size(y_label_width(area, &samples, text))
-            .build_cartesian_2d(x, y)?;
+        let samples: Vec<String> = y.key_points(y_count).iter().map(fmt_y).collect();
+        let frame = ChartFrame {
+            margin: ((text * 0.8) as u32).max(8),
+            right: (text * 1.6) as u32,
+            x_area: (text * 3.2) as u32,
+            y_area: y_label_width(area, &samples, text),
+        }
+        .fit(area.dim_in_pixel());
+        let mut chart = frame.builder(area).build_cartesian_2d(x, y)?;
         chart
             .configure_mesh()
             .x_desc(o.x_label.as_str())
             .y_desc(o.y_label.as_str())
-            .x_labels(10)
-            .y_labels(10)
-            .x_label_formatter(&fmt_x)
-            .y_label_formatter(&fmt_y)
+            .x_labels(x_count)
+            .y_labels(y_count)
+            .x_label_formatter(fmt_x)
+            .y_label_formatter(fmt_y)
+            .x_max_light_lines(x_light)
+            .y_max_light_lines(y_light)
             .label_style(font(text * 0.85).color(&INK))
             .axis_desc_style(font(text).color(&INK))
             .axis_style(INK)
@@ -223,12 +261,32 @@ impl CurveScene<'_> {
                 chart
                     .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())?
                     .label(s.name.as_str())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(3)));
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(3))
+                    });
             }
         }
+        let (xr, yr) = chart.plotting_area().get_pixel_range();
+        let (px0, px1, py0, py1) = (xr.start, xr.end, yr.start, yr.end);
+        let (pw, ph) = ((px1 - px0).max(1) as f64, (py1 - py0).max(1) as f64);
+        let mut covered = Vec::new();
+        for run in self.pieces.iter().flatten() {
+            let frac: Vec<(f64, f64)> = run
+                .iter()
+                .map(|p| {
+                    let (x, y) = chart.backend_coord(p);
+                    (f64::from(x - px0) / pw, f64::from(py1 - y) / ph)
+                })
+                .collect();
+            covered.extend(densify(&frac));
+        }
+        let names: Vec<&str> = self.series.iter().map(|s| s.name.as_str()).collect();
+        let area_px = chart.plotting_area().dim_in_pixel();
+        let legend_box = legend_box(area, &names, text * 0.9, 30, area_px);
+        let corner = resolve_corner(o.legend, &covered, legend_box);
         chart
             .configure_series_labels()
-            .position(o.legend.position())
+            .position(corner.position())
             .margin(10)
             .legend_area_size(30)
             .label_font(font(text * 0.9).color(&INK))

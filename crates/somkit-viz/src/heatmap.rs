@@ -6,10 +6,11 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use somkit::Grid;
 
-use crate::colour_bar::draw_colour_bar;
 use crate::colormap::{Colormap, Normaliser};
+use crate::colour_bar::BarLayout;
 use crate::error::{Result, VizError};
 use crate::grid_cells::CellLayout;
+use crate::layout::{inset, inset_all, split_h};
 use crate::output::{render, Scene};
 use crate::palette::{INK, MISSING};
 use crate::panel::{annotate_cells, draw_cells};
@@ -83,9 +84,7 @@ pub(crate) fn value_range(
     fixed: Option<(f64, f64)>,
 ) -> Result<Normaliser> {
     match fixed {
-        Some((lo, hi)) if lo.is_finite() && hi.is_finite() && lo < hi => {
-            Ok(Normaliser { lo, hi })
-        }
+        Some((lo, hi)) if lo.is_finite() && hi.is_finite() && lo < hi => Ok(Normaliser { lo, hi }),
         Some((lo, hi)) => Err(VizError::InvalidInput {
             what: "range",
             reason: format!("({lo}, {hi}) must be finite with low < high"),
@@ -106,11 +105,13 @@ impl Scene for HeatScene<'_> {
         let o = self.options;
         let body = draw_title(root, &o.title, title_size(o.size))?;
         let pad = (f64::from(o.size.0.min(o.size.1)) * 0.025) as u32;
-        let body = body.margin(pad, pad, pad, pad);
+        let body = inset_all(&body, pad);
         let (w, _) = body.dim_in_pixel();
         let text = label_size(o.size) * 0.8;
-        let bar_w = ((f64::from(w) * 0.15) as u32).clamp(50, 150);
-        let (map_area, bar_area) = body.split_horizontally(w.saturating_sub(bar_w));
+        let range = self.norm.axis_range();
+        let bar = BarLayout::new(&body, range, 8, text, &o.bar_label);
+        let gap = (text * 1.2) as u32;
+        let (map_area, bar_area) = split_h(&body, w.saturating_sub(bar.width + gap));
         let layout = draw_heat_panel(
             &map_area,
             self.grid,
@@ -123,13 +124,14 @@ impl Scene for HeatScene<'_> {
         // Align the bar with the map's drawn height.
         let (_, top, _, bottom) = layout.bounds;
         let (_, bh) = bar_area.dim_in_pixel();
-        let bar_area = bar_area.margin(
+        let bar_area = inset(
+            &bar_area,
             top.max(0) as u32,
             (bh as i32 - bottom).max(0) as u32,
-            (f64::from(bar_w) * 0.12) as u32,
+            gap,
             0,
         );
-        draw_colour_bar(&bar_area, o.colormap, self.norm.axis_range(), &o.bar_label, text, 8)
+        bar.draw(&bar_area, o.colormap, range)
     }
 }
 

@@ -7,11 +7,12 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use crate::axes::{y_label_width, Corner};
+use crate::axes::{check_drawable, legend_box, resolve_corner, y_label_width, Corner};
 use crate::error::{Result, VizError};
+use crate::layout::ChartFrame;
 use crate::output::{render, Scene};
 use crate::palette::{self, INK};
-use crate::text::{draw_title, font, label_size, tick_formatter, title_size};
+use crate::text::{axis_formatter, draw_title, font, label_size, title_size};
 use crate::validate;
 
 /// A named vertical line on a histogram.
@@ -55,7 +56,7 @@ impl Default for HistogramOptions {
             x_label: "value".into(),
             y_label: "count".into(),
             size: (900, 600),
-            legend: Corner::UpperRight,
+            legend: Corner::Auto,
         }
     }
 }
@@ -70,8 +71,8 @@ const MARKER_ORDER: [usize; 8] = [3, 1, 2, 4, 5, 6, 8, 9];
 /// with each marker as a dashed vertical line named in the legend.
 ///
 /// Fails when there are no bins, `edges.len() != counts.len() + 1`, an edge or marker is
-/// not finite, or the edges do not increase strictly. Bins that are all empty give an
-/// empty chart with a y range of 0..1.
+/// not finite (or beyond ±[`COORD_LIMIT`](crate::COORD_LIMIT)), or the edges do not
+/// increase strictly. Bins that are all empty give an empty chart with a y range of 0..1.
 pub fn draw_histogram(
     path: impl AsRef<Path>,
     edges: &[f64],
@@ -83,10 +84,17 @@ pub fn draw_histogram(
     validate::length("edges", counts.len() + 1, edges.len())?;
     validate::finite("edges", edges.iter().copied())?;
     validate::finite("markers", markers.iter().map(|m| m.x))?;
-    if let Some(i) = edges.windows(2).position(|w| !(w[1] > w[0])) {
+    check_drawable("edges", edges.iter().copied())?;
+    check_drawable("markers", markers.iter().map(|m| m.x))?;
+    if let Some(i) = edges.windows(2).position(|w| w[1] <= w[0]) {
         return Err(VizError::InvalidInput {
             what: "edges",
-            reason: format!("edges[{}] = {} is not above edges[{i}] = {}", i + 1, edges[i + 1], edges[i]),
+            reason: format!(
+                "edges[{}] = {} is not above edges[{i}] = {}",
+                i + 1,
+                edges[i + 1],
+                edges[i]
+            ),
         });
     }
     let scene = HistogramScene {
@@ -120,15 +128,17 @@ impl Scene for HistogramScene<'_> {
         let (x0, x1) = (lo - pad, hi + pad);
         let top = self.counts.iter().copied().max().unwrap_or(0);
         let y1 = if top == 0 { 1.0 } else { top as f64 * 1.1 };
-        let x_fmt = tick_formatter(x0, x1, 10);
-        let y_fmt = tick_formatter(0.0, y1, 8);
+        let x_fmt = axis_formatter(x0, x1, 10);
+        let y_fmt = axis_formatter(0.0, y1, 8);
         let samples = vec![y_fmt(&y1), y_fmt(&(y1 / 2.0))];
-        let mut chart = ChartBuilder::on(&body)
-            .margin(((text * 0.8) as u32).max(8))
-            .margin_right((text * 1.6) as u32)
-            .x_label_area_size((text * 3.2) as u32)
-            .y_label_area_size(y_label_width(&body, &samples, text))
-            .build_cartesian_2d(x0..x1, 0.0..y1)?;
+        let frame = ChartFrame {
+            margin: ((text * 0.8) as u32).max(8),
+            right: (text * 1.6) as u32,
+            x_area: (text * 3.2) as u32,
+            y_area: y_label_width(&body, &samples, text),
+        }
+        .fit(body.dim_in_pixel());
+        let mut chart = frame.builder(&body).build_cartesian_2d(x0..x1, 0.0..y1)?;
         chart
             .configure_mesh()
             .disable_x_mesh()
@@ -149,7 +159,10 @@ impl Scene for HistogramScene<'_> {
         let outline = f64::from(pw) / self.counts.len() as f64 >= 6.0;
         let bars = self.counts.iter().enumerate().filter(|(_, &c)| c > 0);
         chart.draw_series(bars.clone().map(|(i, &c)| {
-            Rectangle::new([(self.edges[i], 0.0), (self.edges[i + 1], c as f64)], BAR.filled())
+            Rectangle::new(
+                [(self.edges[i], 0.0), (self.edges[i + 1], c as f64)],
+                BAR.filled(),
+            )
         }))?;
         if outline {
             chart.draw_series(bars.map(|(i, &c)| {
@@ -161,7 +174,9 @@ impl Scene for HistogramScene<'_> {
         }
         let dash = (text * 0.6).max(4.0) as i32;
         for (k, m) in self.markers.iter().enumerate() {
-            let colour = palette::series(MARKER_ORDER[k % MARKER_ORDER.len()] + 10 * (k / MARKER_ORDER.len()));
+            let colour = palette::series(
+                MARKER_ORDER[k % MARKER_ORDER.len()] + 10 * (k / MARKER_ORDER.len()),
+            );
             let style = colour.stroke_width(2);
             chart
                 .draw_series(DashedLineSeries::new(
@@ -176,9 +191,30 @@ impl Scene for HistogramScene<'_> {
                 });
         }
         if !self.markers.is_empty() {
+            // What the legend could hide: the bars (sampled up to their tops) and the markers.
+            let (xs, ys) = ((x1 - x0).max(f64::MIN_POSITIVE), y1);
+            let mut covered = Vec::new();
+            for (i, &c) in self.counts.iter().enumerate() {
+                let mid = ((self.edges[i] + self.edges[i + 1]) / 2.0 - x0) / xs;
+                let top = c as f64 / ys;
+                covered.extend((0..=20).map(|k| (mid, top * f64::from(k) / 20.0)));
+            }
+            for m in self.markers {
+                let x = (m.x - x0) / xs;
+                covered.extend((0..=20).map(|k| (x, f64::from(k) / 20.0)));
+            }
+            let names: Vec<&str> = self.markers.iter().map(|m| m.name.as_str()).collect();
+            let legend_box = legend_box(
+                &body,
+                &names,
+                text * 0.9,
+                32,
+                chart.plotting_area().dim_in_pixel(),
+            );
+            let corner = resolve_corner(o.legend, &covered, legend_box);
             chart
                 .configure_series_labels()
-                .position(o.legend.position())
+                .position(corner.position())
                 .margin(10)
                 .legend_area_size(32)
                 .label_font(font(text * 0.9).color(&INK))

@@ -28,7 +28,11 @@ pub(crate) fn legend_width<DB: DrawingBackend>(
     labels: &[String],
     size: f64,
 ) -> u32 {
-    let widest = labels.iter().map(|l| width(area, l, size)).max().unwrap_or(0);
+    let widest = labels
+        .iter()
+        .map(|l| width(area, l, size))
+        .max()
+        .unwrap_or(0);
     widest + (size * 3.2) as u32 + 8
 }
 
@@ -53,19 +57,23 @@ pub(crate) fn draw_legend<DB: DrawingBackend>(
     ))?;
     let sw = (size * 1.6) as i32;
     let x0 = (size * 0.5) as i32;
-    let style = font(size).color(&INK).pos(Pos::new(HPos::Left, VPos::Center));
+    let style = font(size)
+        .color(&INK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
     for (k, (swatch, label)) in entries.iter().enumerate() {
         let y = line / 2 + line * k as i32 + line / 4;
         let mid = x0 + sw / 2;
         let r = (size * 0.3).max(3.0) as i32;
         match *swatch {
             Swatch::Dot(c) => area.draw(&Circle::new((mid, y), r, c.filled()))?,
-            Swatch::Square(c) => {
-                area.draw(&Rectangle::new([(mid - r, y - r), (mid + r, y + r)], c.filled()))?
-            }
-            Swatch::Line(c) => {
-                area.draw(&PathElement::new(vec![(x0, y), (x0 + sw, y)], c.stroke_width(3)))?
-            }
+            Swatch::Square(c) => area.draw(&Rectangle::new(
+                [(mid - r, y - r), (mid + r, y + r)],
+                c.filled(),
+            ))?,
+            Swatch::Line(c) => area.draw(&PathElement::new(
+                vec![(x0, y), (x0 + sw, y)],
+                c.stroke_width(3),
+            ))?,
             Swatch::Dashed(c) => area.draw(&DashedPathElement::new(
                 vec![(x0, y), (x0 + sw, y)],
                 5,
@@ -73,7 +81,11 @@ pub(crate) fn draw_legend<DB: DrawingBackend>(
                 c.stroke_width(2),
             ))?,
         }
-        area.draw(&Text::new(label.clone(), (x0 + sw + (size * 0.5) as i32, y), style.clone()))?;
+        area.draw(&Text::new(
+            label.clone(),
+            (x0 + sw + (size * 0.5) as i32, y),
+            style.clone(),
+        ))?;
     }
     Ok(())
 }

@@ -44,13 +44,14 @@
 
 mod assignment;
 mod axes;
-mod colour_bar;
 mod colormap;
+mod colour_bar;
 mod curves;
 mod error;
 mod grid_cells;
 mod heatmap;
 mod histogram;
+mod layout;
 mod legend;
 mod map;
 mod mosaic;
@@ -65,7 +66,7 @@ mod text;
 mod validate;
 
 pub use assignment::{draw_assignment, AssignmentOptions};
-pub use axes::Corner;
+pub use axes::{Corner, COORD_LIMIT};
 pub use colormap::Colormap;
 pub use curves::{draw_curves, CurveOptions, Series};
 pub use error::{Result, VizError};

@@ -9,9 +9,10 @@ use somkit::Grid;
 
 use crate::error::Result;
 use crate::grid_cells::CellLayout;
+use crate::layout::inset_all;
 use crate::output::{render, Scene};
-use crate::panel::{draw_cells, label_units};
 use crate::palette::INK;
+use crate::panel::{draw_cells, label_units};
 use crate::scalar::Scalar;
 use crate::text::{draw_title, label_size, title_size};
 use crate::validate;
@@ -97,7 +98,7 @@ impl Scene for MapScene<'_> {
         let size = self.options.size;
         let body = draw_title(root, &self.options.title, title_size(size))?;
         let pad = (f64::from(size.0.min(size.1)) * 0.025) as u32;
-        let body = body.margin(pad, pad, pad, pad);
+        let body = inset_all(&body, pad);
         let labels: Vec<(usize, &str)> = self
             .labels
             .iter()
@@ -108,7 +109,14 @@ impl Scene for MapScene<'_> {
             .label_size
             .filter(|s| s.is_finite() && *s > 0.0)
             .unwrap_or_else(|| label_size(size) * 0.8);
-        draw_map_panel(&body, self.grid, &self.fills, &labels, text, self.options.outline)
+        draw_map_panel(
+            &body,
+            self.grid,
+            &self.fills,
+            &labels,
+            text,
+            self.options.outline,
+        )
     }
 }
 

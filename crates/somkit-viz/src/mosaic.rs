@@ -9,6 +9,7 @@ use somkit::{Grid, Topology};
 
 use crate::colormap::{Colormap, Normaliser};
 use crate::error::Result;
+use crate::layout::inset_all;
 use crate::output::{render, Scene};
 use crate::scalar::Scalar;
 use crate::text::{draw_title, title_size};
@@ -54,11 +55,18 @@ pub fn draw_codebook_mosaic<T: Scalar>(
 ) -> Result<()> {
     let pixels = image.0.checked_mul(image.1).unwrap_or(0);
     validate::non_empty("image", pixels)?;
-    validate::length("codebook", grid.len().saturating_mul(pixels), codebook.len())?;
+    validate::length(
+        "codebook",
+        grid.len().saturating_mul(pixels),
+        codebook.len(),
+    )?;
     let values = validate::to_f64(codebook);
     validate::finite("codebook", values.iter().copied())?;
     let norm = Normaliser::of(values.iter().copied()).unwrap_or(Normaliser { lo: 0.0, hi: 0.0 });
-    let bytes = values.iter().map(|&v| (norm.unit(v) * 255.0).round() as u8).collect();
+    let bytes = values
+        .iter()
+        .map(|&v| (norm.unit(v) * 255.0).round() as u8)
+        .collect();
     let scene = MosaicScene {
         grid,
         bytes,
@@ -80,18 +88,23 @@ impl Scene for MosaicScene<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
         let o = self.options;
         let body = draw_title(root, &o.title, title_size(o.size))?;
-        let body = body.margin(8, 8, 8, 8);
+        let body = inset_all(&body, 8);
         let (aw, ah) = body.dim_in_pixel();
         let (rows, cols) = (self.grid.rows(), self.grid.cols());
         let (ih, iw) = self.image;
         let shift = self.grid.topology() == Topology::Hexagonal && rows > 1;
-        let gap = if aw.min(ah) as usize / cols.max(rows) >= 40 { 2.0 } else { 1.0 };
+        let gap = if aw.min(ah) as usize / cols.max(rows) >= 40 {
+            2.0
+        } else {
+            1.0
+        };
         let tiles_w = cols as f64 + if shift { 0.5 } else { 0.0 };
-        // Pixels per source pixel; whole pixels when there is room, for crisp tiles.
+        // Pixels per source pixel: whole pixels for crisp tiles, unless rounding down would
+        // waste more than a tenth of the room.
         let fit_w = (f64::from(aw) - gap * (tiles_w + 1.0)) / (tiles_w * iw as f64);
         let fit_h = (f64::from(ah) - gap * (rows as f64 + 1.0)) / (rows * ih) as f64;
         let mut scale = fit_w.min(fit_h).max(0.05);
-        if scale >= 1.0 {
+        if scale >= 1.0 && scale.floor() >= 0.9 * scale {
             scale = scale.floor();
         }
         let tile_w = iw as f64 * scale;
@@ -116,7 +129,11 @@ impl Scene for MosaicScene<'_> {
         let px = |v: f64| v.round() as i32;
         for unit in 0..self.grid.len() {
             let (r, c) = self.grid.coords(unit);
-            let offset = if shift && r % 2 == 1 { 0.5 * (tile_w + gap) } else { 0.0 };
+            let offset = if shift && r % 2 == 1 {
+                0.5 * (tile_w + gap)
+            } else {
+                0.0
+            };
             let tx = x0 + gap + c as f64 * (tile_w + gap) + offset;
             let ty = y0 + gap + r as f64 * (tile_h + gap);
             let weights = &self.bytes[unit * ih * iw..(unit + 1) * ih * iw];

@@ -192,7 +192,10 @@ mod tests {
 
     #[test]
     fn format_follows_the_extension() {
-        assert_eq!(Format::from_path(Path::new("a/b.png")).unwrap(), Format::Png);
+        assert_eq!(
+            Format::from_path(Path::new("a/b.png")).unwrap(),
+            Format::Png
+        );
         assert_eq!(Format::from_path(Path::new("b.SVG")).unwrap(), Format::Svg);
         for bad in ["b.jpg", "b", "png", "b.png.txt"] {
             assert!(matches!(
@@ -218,10 +221,16 @@ mod tests {
         write_atomic(&target, b"one").unwrap();
         write_atomic(&target, b"two").unwrap();
         assert_eq!(fs::read(&target).unwrap(), b"two");
-        let names: Vec<_> = fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+        let names: Vec<_> = fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
         assert_eq!(names.len(), 1);
         let missing = dir.join("no/such/dir/x.svg");
-        assert!(matches!(write_atomic(&missing, b"x"), Err(VizError::Io { .. })));
+        assert!(matches!(
+            write_atomic(&missing, b"x"),
+            Err(VizError::Io { .. })
+        ));
         fs::remove_dir_all(&dir).unwrap();
     }
 

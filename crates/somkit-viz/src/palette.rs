@@ -1,7 +1,7 @@
 //! Categorical colours for series, markers and paths.
 
-use plotters::style::{HSLColor, RGBColor};
 use plotters::style::Color;
+use plotters::style::{HSLColor, RGBColor};
 
 /// The ten "tableau" colours (matplotlib's default cycle).
 const TAB10: [RGBColor; 10] = [

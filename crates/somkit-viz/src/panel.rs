@@ -20,7 +20,10 @@ pub(crate) fn draw_cells<DB: DrawingBackend>(
         area.draw(&Polygon::new(cell.clone(), colour.filled()))?;
         let mut ring = cell.clone();
         ring.push(cell[0]);
-        area.draw(&PathElement::new(ring, outline.unwrap_or(colour).stroke_width(1)))?;
+        area.draw(&PathElement::new(
+            ring,
+            outline.unwrap_or(colour).stroke_width(1),
+        ))?;
     }
     Ok(())
 }
@@ -46,7 +49,11 @@ pub(crate) fn annotate_cells<DB: DrawingBackend>(
     }
     for (unit, text) in texts {
         let (x, y) = layout.centres[*unit];
-        area.draw(&Text::new(text.clone(), (x, y), centred(size, contrast(fills[*unit]))))?;
+        area.draw(&Text::new(
+            text.clone(),
+            (x, y),
+            centred(size, contrast(fills[*unit])),
+        ))?;
     }
     Ok(())
 }
@@ -65,19 +72,33 @@ pub(crate) fn label_units<DB: DrawingBackend>(
     }
     let halo = RGBColor(0, 0, 0);
     let line = size * 1.15;
-    let (aw, _) = area.dim_in_pixel();
+    let (aw, ah) = area.dim_in_pixel();
     for (unit, texts) in by_unit.iter().enumerate() {
         if texts.is_empty() {
             continue;
         }
         let (cx, cy) = layout.centres[unit];
-        let first = cy as f64 - line * (texts.len() as f64 - 1.0) / 2.0;
+        // Centre the stack on the unit, but keep all of it inside the picture.
+        let stack = line * texts.len() as f64;
+        let top = (cy as f64 - stack / 2.0)
+            .min(f64::from(ah) - stack)
+            .max(0.0);
+        let first = top + line / 2.0;
         for (k, text) in texts.iter().enumerate() {
             // Keep the label inside the picture horizontally.
             let half = f64::from(width(area, text, size)) / 2.0 + 2.0;
             let x = (cx as f64).clamp(half, (f64::from(aw) - half).max(half)) as i32;
             let y = (first + line * k as f64).round() as i32;
-            for (dx, dy) in [(-1, -1), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)] {
+            for (dx, dy) in [
+                (-1, -1),
+                (0, -1),
+                (1, -1),
+                (-1, 0),
+                (1, 0),
+                (-1, 1),
+                (0, 1),
+                (1, 1),
+            ] {
                 area.draw(&Text::new(
                     text.to_string(),
                     (x + dx, y + dy),

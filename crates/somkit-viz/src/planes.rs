@@ -7,11 +7,12 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use somkit::Grid;
 
-use crate::colour_bar::draw_colour_bar;
 use crate::colormap::{Colormap, Normaliser};
+use crate::colour_bar::BarLayout;
 use crate::error::{Result, VizError};
 use crate::grid_cells::CellLayout;
 use crate::heatmap::draw_heat_panel;
+use crate::layout::{inset, inset_all, split_h, split_v};
 use crate::output::{render, Scene};
 use crate::palette::INK;
 use crate::scalar::Scalar;
@@ -83,7 +84,12 @@ pub fn draw_component_planes<T: Scalar, S: AsRef<str>>(
                 reason: format!("feature {f} is not below the dimension {dim}"),
             });
         }
-        options.features.iter().copied().take(options.max_planes).collect()
+        options
+            .features
+            .iter()
+            .copied()
+            .take(options.max_planes)
+            .collect()
     };
     let columns = options
         .columns
@@ -93,7 +99,9 @@ pub fn draw_component_planes<T: Scalar, S: AsRef<str>>(
     let planes = features
         .iter()
         .map(|&f| {
-            let values: Vec<f64> = (0..grid.len()).map(|u| codebook[u * dim + f].to_f64()).collect();
+            let values: Vec<f64> = (0..grid.len())
+                .map(|u| codebook[u * dim + f].to_f64())
+                .collect();
             let name = match names.get(f) {
                 Some(n) => n.as_ref().to_string(),
                 None => format!("feature {f}"),
@@ -101,7 +109,9 @@ pub fn draw_component_planes<T: Scalar, S: AsRef<str>>(
             Plane { name, values }
         })
         .collect();
-    let size = options.size.unwrap_or_else(|| auto_size(grid, columns, rows, &options.title));
+    let size = options
+        .size
+        .unwrap_or_else(|| auto_size(grid, columns, rows, &options.title));
     let scene = PlanesScene {
         grid,
         planes,
@@ -120,7 +130,7 @@ fn auto_size(grid: &Grid, columns: usize, rows: usize, title: &str) -> (u32, u32
     let aspect = f64::from((b - t).max(1)) / f64::from((r - l).max(1));
     let panel_w = 300.0;
     let map_w = panel_w - 80.0;
-    let panel_h = map_w * aspect + 44.0;
+    let panel_h = map_w * aspect + 60.0;
     let title_h = if title.is_empty() { 0.0 } else { 48.0 };
     (
         (panel_w * columns as f64 + 20.0).min(8000.0) as u32,
@@ -146,7 +156,7 @@ impl Scene for PlanesScene<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
         let title_px = (f64::from(self.size.0.min(self.size.1)) * 0.045).clamp(14.0, 28.0);
         let body = draw_title(root, &self.options.title, title_px)?;
-        let body = body.margin(10, 10, 10, 10);
+        let body = inset_all(&body, 10);
         let cells = body.split_evenly((self.rows, self.columns));
         for (plane, cell) in self.planes.iter().zip(&cells) {
             self.draw_plane(cell, plane)?;
@@ -156,20 +166,30 @@ impl Scene for PlanesScene<'_> {
 }
 
 impl PlanesScene<'_> {
-    fn draw_plane<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>, plane: &Plane) -> Result<()> {
+    fn draw_plane<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        plane: &Plane,
+    ) -> Result<()> {
         let (w, h) = area.dim_in_pixel();
         let small = (f64::from(w.min(h)) * 0.055).clamp(9.0, 16.0);
         let sub = (small * 1.2).min(20.0);
         let sub = fit_size(area, &plane.name, f64::from(w) * 0.9, sub, 8.0);
         let name = truncate(area, &plane.name, f64::from(w) * 0.92, sub);
         let band = (sub * 1.8) as u32;
-        let (head, rest) = area.split_vertically(band.min(h / 3));
-        head.draw(&Text::new(name, ((w / 2) as i32, (band / 2) as i32), centred(sub, INK)))?;
-        let rest = rest.margin(2, 4, 2, 2);
+        let (head, rest) = split_v(area, band.min(h / 3));
+        head.draw(&Text::new(
+            name,
+            ((w / 2) as i32, (band / 2) as i32),
+            centred(sub, INK),
+        ))?;
+        let rest = inset(&rest, 2, 4, 2, 2);
         let (rw, _) = rest.dim_in_pixel();
-        let bar_w = ((f64::from(rw) * 0.26) as u32).clamp(36, 80);
-        let (map_area, bar_area) = rest.split_horizontally(rw.saturating_sub(bar_w));
         let norm = Normaliser::of(plane.values.iter().copied());
+        let bar_text = small.max(11.0);
+        let bar = norm.map(|n| BarLayout::new(&rest, n.axis_range(), 4, bar_text, ""));
+        let bar_w = bar.as_ref().map_or(0, |b| b.width + 6);
+        let (map_area, bar_area) = split_h(&rest, rw.saturating_sub(bar_w));
         let shown = norm.unwrap_or(Normaliser { lo: 0.0, hi: 0.0 });
         let layout = draw_heat_panel(
             &map_area,
@@ -180,16 +200,17 @@ impl PlanesScene<'_> {
             false,
             false,
         )?;
-        if let Some(norm) = norm {
+        if let (Some(norm), Some(bar)) = (norm, bar) {
             let (_, top, _, bottom) = layout.bounds;
             let (_, bh) = bar_area.dim_in_pixel();
-            let bar_area = bar_area.margin(
-                (top - 4).max(0) as u32,
-                (bh as i32 - bottom - 4).max(0) as u32,
-                4,
+            let bar_area = inset(
+                &bar_area,
+                top.max(0) as u32,
+                (bh as i32 - bottom).max(0) as u32,
+                6,
                 0,
             );
-            draw_colour_bar(&bar_area, self.options.colormap, norm.axis_range(), "", small * 0.9, 3)?;
+            bar.draw(&bar_area, self.options.colormap, norm.axis_range())?;
         }
         Ok(())
     }

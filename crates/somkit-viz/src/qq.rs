@@ -5,11 +5,12 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::axes::{finite_range, padded, y_label_width};
+use crate::axes::{drawable, finite_range, padded, y_label_width};
 use crate::error::{Result, VizError};
+use crate::layout::ChartFrame;
 use crate::output::{render, Scene};
 use crate::palette::{self, INK};
-use crate::text::{draw_title, font, label_size, tick_formatter, title_size};
+use crate::text::{axis_formatter, draw_title, font, label_size, title_size};
 use crate::validate;
 
 /// The straight line drawn for comparison on a QQ plot.
@@ -61,7 +62,8 @@ impl Default for QqOptions {
 
 /// Draws the points (`theoretical[i]`, `sample[i]`) and the reference line.
 ///
-/// Pairs with a non-finite value are skipped. Fails when the lengths differ, when no pair
+/// Pairs with a non-finite value (or one beyond ±[`COORD_LIMIT`](crate::COORD_LIMIT)) are
+/// skipped. Fails when the lengths differ, when no pair
 /// is finite, or when a given reference line is not finite.
 pub fn draw_qq(
     path: impl AsRef<Path>,
@@ -74,7 +76,7 @@ pub fn draw_qq(
         .iter()
         .zip(sample)
         .map(|(&t, &s)| (t, s))
-        .filter(|(t, s)| t.is_finite() && s.is_finite())
+        .filter(|&(t, s)| drawable(t, false) && drawable(s, false))
         .collect();
     validate::non_empty("quantile pairs (finite)", points.len())?;
     let line = match options.reference {
@@ -123,6 +125,25 @@ fn quartile_line(points: &[(f64, f64)]) -> (f64, f64) {
     }
 }
 
+/// The part of the line y = a + b·x inside the box, as its two end points.
+fn clip_line(
+    a: f64,
+    b: f64,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> Option<[(f64, f64); 2]> {
+    let (lo, hi) = if b == 0.0 {
+        if a < y0 || a > y1 {
+            return None;
+        }
+        (x0, x1)
+    } else {
+        let (xa, xb) = ((y0 - a) / b, (y1 - a) / b);
+        (x0.max(xa.min(xb)), x1.min(xa.max(xb)))
+    };
+    (lo < hi).then_some([(lo, a + b * lo), (hi, a + b * hi)])
+}
+
 struct QqScene<'a> {
     points: Vec<(f64, f64)>,
     line: Option<(f64, f64)>,
@@ -138,15 +159,17 @@ impl Scene for QqScene<'_> {
         let yr = finite_range(self.points.iter().map(|p| p.1)).unwrap_or((0.0, 1.0));
         let (x0, x1) = padded(xr, 0.05);
         let (y0, y1) = padded(yr, 0.05);
-        let x_fmt = tick_formatter(x0, x1, 8);
-        let y_fmt = tick_formatter(y0, y1, 8);
+        let x_fmt = axis_formatter(x0, x1, 8);
+        let y_fmt = axis_formatter(y0, y1, 8);
         let samples = vec![y_fmt(&y0), y_fmt(&y1)];
-        let mut chart = ChartBuilder::on(&body)
-            .margin(((text * 0.8) as u32).max(8))
-            .margin_right((text * 1.6) as u32)
-            .x_label_area_size((text * 3.2) as u32)
-            .y_label_area_size(y_label_width(&body, &samples, text))
-            .build_cartesian_2d(x0..x1, y0..y1)?;
+        let frame = ChartFrame {
+            margin: ((text * 0.8) as u32).max(8),
+            right: (text * 1.6) as u32,
+            x_area: (text * 3.2) as u32,
+            y_area: y_label_width(&body, &samples, text),
+        }
+        .fit(body.dim_in_pixel());
+        let mut chart = frame.builder(&body).build_cartesian_2d(x0..x1, y0..y1)?;
         chart
             .configure_mesh()
             .x_desc(o.x_label.as_str())
@@ -161,17 +184,11 @@ impl Scene for QqScene<'_> {
             .light_line_style(RGBColor(240, 240, 240))
             .bold_line_style(RGBColor(220, 220, 220))
             .draw()?;
-        if let Some((a, b)) = self.line {
-            // Clip the line to the plotting area by sampling it densely.
-            let n = 200;
-            let pts: Vec<(f64, f64)> = (0..=n)
-                .map(|i| {
-                    let x = x0 + (x1 - x0) * i as f64 / n as f64;
-                    (x, a + b * x)
-                })
-                .filter(|&(_, y)| y >= y0 && y <= y1)
-                .collect();
-            chart.draw_series(LineSeries::new(pts, palette::ROBOT.stroke_width(2)))?;
+        if let Some(segment) = self
+            .line
+            .and_then(|(a, b)| clip_line(a, b, (x0, x1), (y0, y1)))
+        {
+            chart.draw_series(LineSeries::new(segment, palette::ROBOT.stroke_width(2)))?;
         }
         let r = if self.points.len() > 2000 { 2 } else { 3 };
         chart.draw_series(
@@ -193,5 +210,16 @@ mod tests {
         let (a, b) = quartile_line(&points);
         assert!((a - 3.0).abs() < 1e-12 && (b - 2.0).abs() < 1e-12);
         assert_eq!(quartile_line(&[(1.0, 5.0)]), (0.0, 1.0));
+    }
+
+    #[test]
+    fn the_reference_line_is_clipped_to_the_box() {
+        let [p, q] = clip_line(0.0, 2.0, (-1.0, 1.0), (-1.0, 1.0)).unwrap();
+        assert_eq!((p, q), ((-0.5, -1.0), (0.5, 1.0)));
+        assert!(clip_line(5.0, 0.0, (0.0, 1.0), (0.0, 1.0)).is_none());
+        assert_eq!(
+            clip_line(0.5, 0.0, (0.0, 1.0), (0.0, 1.0)).unwrap()[1],
+            (1.0, 0.5)
+        );
     }
 }

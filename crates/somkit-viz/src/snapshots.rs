@@ -9,6 +9,7 @@ use somkit::Grid;
 
 use crate::error::Result;
 use crate::grid_cells::CellLayout;
+use crate::layout::{inset, inset_all, split_v};
 use crate::map::draw_map_panel;
 use crate::output::{render, Scene};
 use crate::palette::INK;
@@ -83,7 +84,7 @@ impl Scene for StripScene<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
         let title_px = (f64::from(self.size.1) * 0.07).clamp(14.0, 26.0);
         let body = draw_title(root, &self.options.title, title_px)?;
-        let body = body.margin(6, 6, 6, 6);
+        let body = inset_all(&body, 6);
         let panels = body.split_evenly((1, self.frames.len()));
         for (panel, (caption, fills)) in panels.iter().zip(&self.frames) {
             let (w, h) = panel.dim_in_pixel();
@@ -91,10 +92,14 @@ impl Scene for StripScene<'_> {
             let size = fit_size(panel, caption, f64::from(w) * 0.92, size, 8.0);
             let caption = truncate(panel, caption, f64::from(w) * 0.95, size);
             let band = ((size * 2.0) as u32).min(h / 3);
-            let (map, foot) = panel.split_vertically(h - band);
-            let map = map.margin(4, 2, 4, 4);
+            let (map, foot) = split_v(panel, h - band);
+            let map = inset(&map, 4, 2, 4, 4);
             draw_map_panel(&map, self.grid, fills, &[], size, self.options.outline)?;
-            foot.draw(&Text::new(caption, ((w / 2) as i32, (band / 2) as i32), centred(size, INK)))?;
+            foot.draw(&Text::new(
+                caption,
+                ((w / 2) as i32, (band / 2) as i32),
+                centred(size, INK),
+            ))?;
         }
         Ok(())
     }

@@ -21,7 +21,11 @@ pub(crate) fn centred(size: f64, colour: RGBColor) -> TextStyle<'static> {
 }
 
 /// Width of `text` at `size` pixels (0 when it cannot be measured).
-pub(crate) fn width<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, text: &str, size: f64) -> u32 {
+pub(crate) fn width<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    size: f64,
+) -> u32 {
     area.estimate_text_size(text, &font(size).into())
         .map(|(w, _)| w)
         .unwrap_or(0)
@@ -89,7 +93,7 @@ pub(crate) fn draw_title<DB: DrawingBackend>(
     let size = fit_size(area, title, max_w, size, 9.0);
     let text = truncate(area, title, max_w, size);
     let band = ((size * 1.7).round() as u32).min(h / 2);
-    let (top, rest) = area.split_vertically(band);
+    let (top, rest) = crate::layout::split_v(area, band);
     top.draw(&Text::new(
         text,
         ((w / 2) as i32, (band / 2) as i32),
@@ -133,18 +137,28 @@ pub(crate) fn format_value(v: f64) -> String {
     format!("{v:.digits$}")
 }
 
-/// A tick-label formatter for an axis over `lo..hi` with about `ticks` ticks: as many
-/// decimals as the tick spacing needs, scientific notation for very large or small values.
-pub(crate) fn tick_formatter(lo: f64, hi: f64, ticks: usize) -> impl Fn(&f64) -> String {
-    let span = (hi - lo).abs();
-    let step = span / ticks.max(1) as f64;
-    let biggest = lo.abs().max(hi.abs());
+/// A formatter for the tick values `ticks` of a linear axis: the fewest decimals that
+/// show every tick exactly, scientific notation for very large or very small values.
+pub(crate) fn tick_formatter(ticks: &[f64]) -> impl Fn(&f64) -> String {
+    let biggest = ticks.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let scientific = biggest >= 1e6 || (biggest > 0.0 && biggest < 1e-3);
-    let decimals = if step > 0.0 && step.is_finite() {
-        (-step.log10().floor()).clamp(0.0, 12.0) as usize
+    let step = ticks
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs())
+        .fold(f64::INFINITY, f64::min);
+    let tolerance = if step.is_finite() && step > 0.0 {
+        step * 1e-6
     } else {
-        2
+        1e-9
     };
+    let decimals = (0..=10)
+        .find(|&d| {
+            let f = 10f64.powi(d);
+            ticks
+                .iter()
+                .all(|v| ((v * f).round() / f - v).abs() <= tolerance)
+        })
+        .unwrap_or(10) as usize;
     move |v: &f64| {
         let v = *v;
         if v == 0.0 {
@@ -155,6 +169,13 @@ pub(crate) fn tick_formatter(lo: f64, hi: f64, ticks: usize) -> impl Fn(&f64) ->
             format!("{v:.decimals$}")
         }
     }
+}
+
+/// A formatter for a linear axis over `lo..hi` labelled at about `count` ticks.
+pub(crate) fn axis_formatter(lo: f64, hi: f64, count: usize) -> impl Fn(&f64) -> String {
+    use plotters::coord::types::RangedCoordf64;
+    let ticks = RangedCoordf64::from(lo..hi).key_points(count);
+    tick_formatter(&ticks)
 }
 
 #[cfg(test)]
@@ -173,11 +194,15 @@ mod tests {
 
     #[test]
     fn ticks_have_the_decimals_they_need() {
-        let f = tick_formatter(0.0, 1.0, 6);
+        let f = tick_formatter(&[0.0, 0.2, 0.4]);
         assert_eq!(f(&0.2), "0.2");
-        let f = tick_formatter(0.0, 300.0, 6);
+        let f = tick_formatter(&[0.0, 50.0, 100.0]);
         assert_eq!(f(&50.0), "50");
-        let f = tick_formatter(0.0, 2e7, 6);
+        let f = tick_formatter(&[-3.0, -2.0, 0.5]);
+        assert_eq!(f(&-3.0), "-3.0");
+        let f = axis_formatter(-3.2, 3.2, 8);
+        assert_eq!(f(&-3.0), "-3");
+        let f = tick_formatter(&[0.0, 5e6, 1e7]);
         assert_eq!(f(&5e6), "5.0e6");
         assert_eq!(f(&0.0), "0");
     }

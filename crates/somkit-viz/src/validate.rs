@@ -34,7 +34,11 @@ pub(crate) fn finite(what: &'static str, values: impl IntoIterator<Item = f64>) 
 }
 
 /// Fails unless every unit is below `units`.
-pub(crate) fn units(what: &'static str, list: impl IntoIterator<Item = usize>, units: usize) -> Result<()> {
+pub(crate) fn units(
+    what: &'static str,
+    list: impl IntoIterator<Item = usize>,
+    units: usize,
+) -> Result<()> {
     match list.into_iter().find(|&u| u >= units) {
         Some(unit) => Err(VizError::UnitOutOfRange { what, unit, units }),
         None => Ok(()),

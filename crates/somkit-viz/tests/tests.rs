@@ -1,0 +1,5 @@
+//! Integration tests of the pictures (one test binary; each module covers one topic).
+
+mod common;
+mod errors;
+mod render;
