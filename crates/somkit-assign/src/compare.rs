@@ -29,8 +29,11 @@ pub struct ComparisonConfig {
     pub instances: usize,
     /// Seed of the first instance.
     pub seed: u64,
-    /// Layout of the generated instances (in the unit square).
+    /// Layout of the generated instances.
     pub layout: Layout,
+    /// Side of the square the instances are drawn in (default 1, the papers' workspace;
+    /// the report's 3 × 3 case used an 8 × 8 plane).
+    pub side: f64,
     /// The SOM settings to compare, each with a name for the table.
     pub soms: Vec<(String, KNeuronParams)>,
     /// Run instances in parallel on rayon's pool (default true).
@@ -47,6 +50,7 @@ impl ComparisonConfig {
             instances,
             seed,
             layout: Layout::Uniform,
+            side: 1.0,
             soms: vec![
                 ("SOM (paper defaults)".into(), KNeuronParams::default()),
                 ("SOM (report preset)".into(), KNeuronParams::report_preset()),
@@ -114,7 +118,9 @@ struct Row {
 /// # Ok::<(), somkit_assign::AssignError>(())
 /// ```
 pub fn run_comparison(cfg: &ComparisonConfig) -> Result<Comparison> {
-    let gen = Generator::new(cfg.robots, cfg.targets).layout(cfg.layout);
+    let gen = Generator::new(cfg.robots, cfg.targets)
+        .layout(cfg.layout)
+        .side(cfg.side);
     gen.check()?;
     let solvers: Vec<KNeuronSom> = cfg
         .soms
@@ -244,11 +250,12 @@ impl fmt::Display for Comparison {
         let c = &self.config;
         writeln!(
             f,
-            "{} instances, K = {} robots, M = {} targets, {:?} in the unit square, seeds {}..{}",
+            "{} instances, K = {} robots, M = {} targets, {:?} in a square of side {}, seeds {}..{}",
             c.instances,
             c.robots,
             c.targets,
             c.layout,
+            c.side,
             c.seed,
             c.seed + c.instances as u64
         )?;

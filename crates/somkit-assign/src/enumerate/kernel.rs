@@ -123,6 +123,7 @@ pub(crate) struct Accumulator {
     pub(crate) argmax: Position,
     pub(crate) slots: Vec<u64>,
     pub(crate) cheaper: Vec<u64>,
+    /// Per query: arrangements not dearer (cheaper or equal).
     pub(crate) equal: Vec<u64>,
 }
 
@@ -174,7 +175,9 @@ pub(crate) struct BlockContext<'a> {
     pub(crate) table: &'a HeapTable,
     pub(crate) binning: Binning,
     pub(crate) shift: i64,
-    pub(crate) queries: &'a [i64],
+    /// Per query: costs below the first bound are cheaper, costs up to the second are not
+    /// dearer.
+    pub(crate) queries: &'a [(i64, i64)],
 }
 
 /// Adds the exact sum and sum of squares of (cost − shift) over all permutations of the
@@ -295,13 +298,13 @@ fn run<const Q: usize>(
     let mut count_queries = |cost: i64| {
         if Q <= 2 {
             for q in 0..Q {
-                cheaper[q] += u64::from(cost < queries[q]);
-                equal[q] += u64::from(cost == queries[q]);
+                cheaper[q] += u64::from(cost < queries[q].0);
+                equal[q] += u64::from(cost <= queries[q].1);
             }
         } else {
-            for (q, &qv) in queries.iter().enumerate() {
-                acc_cheaper[q] += u64::from(cost < qv);
-                acc_equal[q] += u64::from(cost == qv);
+            for (q, &(lo, hi)) in queries.iter().enumerate() {
+                acc_cheaper[q] += u64::from(cost < lo);
+                acc_equal[q] += u64::from(cost <= hi);
             }
         }
     };

@@ -166,9 +166,10 @@ pub struct Rank {
     pub assignment: Assignment,
     /// Its straight-line cost.
     pub cost: f64,
-    /// Arrangements strictly cheaper.
+    /// Arrangements strictly cheaper (by more than K times [`Enumeration::resolution`]).
     pub cheaper: u64,
-    /// Arrangements of the same cost (itself included).
+    /// Arrangements of the same cost (itself included), up to K times
+    /// [`Enumeration::resolution`].
     pub equal: u64,
     /// All arrangements.
     pub count: u128,
@@ -317,7 +318,16 @@ pub fn enumerate(inst: &Instance, opts: &EnumerationOptions) -> Result<Enumerati
         items: s * prefixes,
     };
 
-    let queries: Vec<i64> = opts.queries.iter().map(|a| plan.quantized_cost(a)).collect();
+    // Rounding moves a cost by at most K/2 units: costs within K units of a query's are
+    // counted as equal to it.
+    let queries: Vec<(i64, i64)> = opts
+        .queries
+        .iter()
+        .map(|a| {
+            let q = plan.quantized_cost(a);
+            (q - k as i64, q + k as i64)
+        })
+        .collect();
     let (qlo, qhi) = match opts.range {
         Some((lo, hi)) => ((lo * scale).floor() as i64, (hi * scale).ceil() as i64),
         None => {
@@ -377,7 +387,7 @@ pub fn enumerate(inst: &Instance, opts: &EnumerationOptions) -> Result<Enumerati
             assignment: a.clone(),
             cost: a.cost(inst),
             cheaper: acc.cheaper[i],
-            equal: acc.equal[i],
+            equal: acc.equal[i] - acc.cheaper[i],
             count,
         })
         .collect();
