@@ -2,6 +2,26 @@
 //!
 //! Kohonen maps on rectangular or hexagonal, planar or toroidal grids, trained online or
 //! in batch with a GEMM-based best-matching-unit search.
+//!
+//! ```
+//! use somkit::{Grid, Init, Samples, Schedule, Som, TrainConfig};
+//!
+//! let values: Vec<f32> = (0..300).map(|i| ((i * 37) % 100) as f32 / 100.0).collect();
+//! let data = Samples::new(&values, 3)?; // 100 samples of dimension 3
+//! let grid = Grid::hexagonal(6, 8)?;
+//! let mut som = Som::initialised(grid, &data, &Init::Pca, 0)?;
+//! let trainer = TrainConfig::batch(20)
+//!     .radius(Schedule::linear(4.0, 0.5))
+//!     .check(&grid)?; // bad parameters fail here, before any work
+//! trainer.train(&mut som, &data, &mut ())?;
+//! let quality = som.quality(&data)?;
+//! assert!(quality.quantization_error < 0.2);
+//! assert!((0.0..=1.0).contains(&quality.topographic_error));
+//! # Ok::<(), somkit::SomError>(())
+//! ```
+//!
+//! The crate's README describes how the fast paths work; every one of them is tested
+//! against a slow reference implementation.
 #![deny(missing_docs)]
 
 pub mod bmu;

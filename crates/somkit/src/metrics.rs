@@ -211,6 +211,38 @@ mod tests {
         }
     }
 
+    proptest::proptest! {
+        #[test]
+        fn metrics_are_non_negative_and_te_is_a_share(
+            rows in 1usize..5,
+            cols in 1usize..5,
+            hex in proptest::bool::ANY,
+            toroidal in proptest::bool::ANY,
+            dim in 1usize..20,
+            n in 1usize..40,
+            seed in 0u64..1000,
+            sigma in 0.1f64..3.0,
+        ) {
+            let topology = if hex { crate::Topology::Hexagonal } else { crate::Topology::Rectangular };
+            let rows = if hex && toroidal { rows * 2 } else { rows };
+            let grid = Grid::new(rows, cols, topology, toroidal).unwrap();
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let w: Vec<f32> = (0..grid.len() * dim).map(|_| rng.random::<f32>() * 4.0 - 2.0).collect();
+            let x: Vec<f32> = (0..n * dim).map(|_| rng.random::<f32>() * 4.0 - 2.0).collect();
+            let som = Som::new(grid, dim, w).unwrap();
+            let data = Samples::new(&x, dim).unwrap();
+            let q = som.quality(&data).unwrap();
+            proptest::prop_assert!(q.quantization_error >= 0.0);
+            proptest::prop_assert!(q.loss >= 0.0);
+            proptest::prop_assert!((0.0..=1.0).contains(&q.topographic_error));
+            let d = som.distortion(&data, &Neighbourhood::new(Kernel::Gaussian), sigma).unwrap();
+            proptest::prop_assert!(d >= 0.0);
+            for b in som.bmus(&data).unwrap() {
+                proptest::prop_assert!(b.distance >= 0.0 && b.unit < grid.len());
+            }
+        }
+    }
+
     #[test]
     fn topographic_error_counts_non_neighbours() {
         // Units 0 and 2 of a line hold the same vector: samples there have BMUs 0 and 2.
