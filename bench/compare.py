@@ -102,7 +102,8 @@ def worker(spec):
         t = time.perf_counter()
         # somoclu's gaussian uses sigma = std_coeff * radius: radius0 = 2 sigma0.
         som.train(data, epochs=d["epochs"], radius0=2 * d["sigma0"], radiusN=2,
-                  radiuscooling="linear", scale0=1.0, scaleN=1.0, scalecooling="linear")
+                  radiuscooling="linear", scale0=1.0, scaleN=1.0,
+                  scalecooling="exponential")  # a linear scale with one epoch divides by zero
         out = {"seconds": time.perf_counter() - t}
         codebook = som.codebook.reshape(rows * cols, dim)
     else:
