@@ -339,6 +339,68 @@ impl Trainer {
         Ok(report)
     }
 
+    /// Online training over an explicit sequence of sample indices (MiniSom's `train`):
+    /// sample `presentations[s]` is presented at step `s`. With the iteration time unit the
+    /// schedules run over t = s of T = `presentations.len()`; with the epoch unit over
+    /// t = s / N of T = ⌈len / N⌉. The configured order and epoch count are not used.
+    ///
+    /// ```
+    /// use somkit::{Grid, Init, Samples, Som, TrainConfig};
+    /// let x = [0.0f32, 1.0, 0.5];
+    /// let data = Samples::new(&x, 1).unwrap();
+    /// let grid = Grid::line(3).unwrap();
+    /// let mut som = Som::initialised(grid, &data, &Init::Constant(0.5), 0).unwrap();
+    /// let trainer = TrainConfig::online(1).check(&grid).unwrap();
+    /// trainer.train_presentations(&mut som, &data, &[0, 1, 2, 0, 1], &mut ()).unwrap();
+    /// ```
+    pub fn train_presentations(
+        &self,
+        som: &mut Som,
+        data: &Samples,
+        presentations: &[usize],
+        observer: &mut dyn Observer,
+    ) -> Result<TrainReport> {
+        som.check_dim(data)?;
+        if self.config.mode != Mode::Online {
+            return Err(SomError::param(
+                "mode",
+                "batch",
+                "presentations are for online training",
+            ));
+        }
+        if let Some(&bad) = presentations.iter().find(|&&i| i >= data.len()) {
+            return Err(SomError::param(
+                "presentation index",
+                bad,
+                "must be below the number of samples",
+            ));
+        }
+        let n = data.len();
+        let len = presentations.len();
+        let total = len as u64;
+        let time = |step: usize| match self.config.time_unit {
+            TimeUnit::Iteration => (step, len),
+            TimeUnit::Epoch => (step / n, len.div_ceil(n)),
+        };
+        let (lr, sigma) = online::present(self, som, data, presentations, &time, &mut |done| {
+            observer.on_progress(done, total)
+        });
+        let entry = EpochReport {
+            epoch: 1,
+            epochs: 1,
+            learning_rate: lr,
+            sigma,
+            quality: None,
+            distortion: None,
+        };
+        let _ = observer.on_epoch(&entry);
+        Ok(TrainReport {
+            epochs_run: 1,
+            history: vec![entry],
+            stopped: false,
+        })
+    }
+
     /// Total schedule time and the time of `step` within `epoch`.
     fn time(&self, epoch: usize, step: usize, samples: usize) -> (usize, usize) {
         match self.config.time_unit {

@@ -31,15 +31,36 @@ pub(super) fn epoch(
     epoch: usize,
     progress: &mut dyn FnMut(u64),
 ) -> (f64, f64) {
+    let n = data.len();
+    let mut order: Vec<usize> = (0..n).collect();
+    if trainer.config.order == Order::Shuffled {
+        order.shuffle(&mut trainer.epoch_rng(epoch));
+    }
+    present(
+        trainer,
+        som,
+        data,
+        &order,
+        &|step| trainer.time(epoch, step, n),
+        progress,
+    )
+}
+
+/// Presents `order[0]`, `order[1]`, … in turn; `time(step)` gives the schedules' (t, T).
+/// Returns the learning rate and σ of the last step.
+pub(super) fn present(
+    trainer: &Trainer,
+    som: &mut Som,
+    data: &Samples,
+    order: &[usize],
+    time: &dyn Fn(usize) -> (usize, usize),
+    progress: &mut dyn FnMut(u64),
+) -> (f64, f64) {
     let config = &trainer.config;
     let n = data.len();
     let dim = som.dim();
     let grid = *som.grid();
     let metric = som.distance();
-    let mut order: Vec<usize> = (0..n).collect();
-    if config.order == Order::Shuffled {
-        order.shuffle(&mut trainer.epoch_rng(epoch));
-    }
     let mut missing = vec![false; n];
     for &i in data.missing_rows() {
         missing[i] = true;
@@ -58,7 +79,7 @@ pub(super) fn epoch(
         && config.neighbourhood.kernel() == Kernel::Gaussian;
     let (mut axis_rows, mut axis_cols) = (vec![0f32; grid.rows()], vec![0f32; grid.cols()]);
     for (step, &i) in order.iter().enumerate() {
-        let (t, total) = trainer.time(epoch, step, n);
+        let (t, total) = time(step);
         lr = config.learning_rate.value(t, total);
         sigma = trainer.radius().value(t, total).max(MIN_SIGMA);
         if sigma_per_epoch && sigma != table_sigma {
@@ -122,7 +143,7 @@ pub(super) fn epoch(
         for &k in &touched {
             weights[k] = 0.0;
         }
-        if (step + 1) % PROGRESS_EVERY == 0 || step + 1 == n {
+        if (step + 1) % PROGRESS_EVERY == 0 || step + 1 == order.len() {
             progress((step + 1) as u64);
         }
     }

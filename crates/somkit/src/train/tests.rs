@@ -420,3 +420,26 @@ fn maps_train_with_every_vector_distance() {
         }
     }
 }
+
+#[test]
+fn presentations_equal_an_epoch_in_the_same_order() {
+    let x = random_values(25 * 4, 10);
+    let data = Samples::new(&x, 4).unwrap();
+    let grid = Grid::rectangular(4, 4).unwrap();
+    let trainer = TrainConfig::online(1)
+        .order(Order::Sequential)
+        .check(&grid)
+        .unwrap();
+    let start = Som::initialised(grid, &data, &Init::Uniform, 1).unwrap();
+    let mut a = start.clone();
+    trainer.train(&mut a, &data, &mut ()).unwrap();
+    let mut b = start.clone();
+    let order: Vec<usize> = (0..25).collect();
+    trainer
+        .train_presentations(&mut b, &data, &order, &mut ())
+        .unwrap();
+    assert_eq!(a.codebook(), b.codebook());
+    assert!(trainer
+        .train_presentations(&mut b, &data, &[25], &mut ())
+        .is_err());
+}
