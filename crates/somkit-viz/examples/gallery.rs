@@ -122,6 +122,41 @@ fn u_matrix(grid: &Grid, field: &[[f64; 3]]) -> Vec<f64> {
         .collect()
 }
 
+/// The cheapest one-to-one assignment, by trying every permutation (7! = 5040 here).
+fn best_assignment(robots: &[(f64, f64)], targets: &[(f64, f64)]) -> Vec<usize> {
+    fn visit(
+        k: usize,
+        perm: &mut Vec<usize>,
+        cost: &dyn Fn(&[usize]) -> f64,
+        best: &mut (f64, Vec<usize>),
+    ) {
+        if k == perm.len() {
+            let c = cost(perm);
+            if c < best.0 {
+                *best = (c, perm.clone());
+            }
+            return;
+        }
+        for i in k..perm.len() {
+            perm.swap(k, i);
+            visit(k + 1, perm, cost, best);
+            perm.swap(k, i);
+        }
+    }
+    let cost = |p: &[usize]| {
+        p.iter()
+            .enumerate()
+            .map(|(r, &t)| {
+                ((robots[r].0 - targets[t].0).powi(2) + (robots[r].1 - targets[t].1).powi(2)).sqrt()
+            })
+            .sum::<f64>()
+    };
+    let mut perm: Vec<usize> = (0..robots.len()).collect();
+    let mut best = (f64::INFINITY, perm.clone());
+    visit(0, &mut perm, &cost, &mut best);
+    best.1
+}
+
 /// Acklam's approximation of the standard normal quantile function.
 fn normal_quantile(p: f64) -> f64 {
     let a = [
@@ -358,11 +393,11 @@ fn main() -> Result<()> {
         // 6. Assignment of 7 robots to 7 targets with trajectories.
         let robots: Vec<(f64, f64)> = (0..7).map(|_| (rng.next(), rng.next())).collect();
         let targets: Vec<(f64, f64)> = (0..7).map(|_| (rng.next(), rng.next())).collect();
-        let assigned = [3, 0, 6, 1, 5, 2, 4];
+        let assigned = best_assignment(&robots, &targets);
         let trajectories: Vec<Vec<(f64, f64)>> = robots
             .iter()
-            .zip(assigned)
-            .map(|(&(rx, ry), t)| {
+            .zip(&assigned)
+            .map(|(&(rx, ry), &t)| {
                 let (tx, ty) = targets[t];
                 (0..=20)
                     .map(|s| {
@@ -379,8 +414,8 @@ fn main() -> Result<()> {
             .collect();
         let cost: f64 = robots
             .iter()
-            .zip(assigned)
-            .map(|(&(rx, ry), t)| {
+            .zip(&assigned)
+            .map(|(&(rx, ry), &t)| {
                 ((rx - targets[t].0).powi(2) + (ry - targets[t].1).powi(2)).sqrt()
             })
             .sum();
@@ -391,7 +426,7 @@ fn main() -> Result<()> {
             &assigned,
             &trajectories,
             &AssignmentOptions {
-                title: "SOM assignment, 7 robots and 7 targets".into(),
+                title: "Optimal assignment, 7 robots and 7 targets".into(),
                 cost: Some(cost),
                 ..AssignmentOptions::default()
             },

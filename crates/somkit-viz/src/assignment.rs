@@ -5,15 +5,15 @@ use std::path::Path;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::axes::{check_drawable, finite_range, y_label_width};
 use crate::error::{Result, VizError};
+use crate::labels::{place_labels, Box2, LabelItem};
 use crate::layout::{inset, split_h, ChartFrame};
 use crate::legend::{draw_legend, legend_width, Swatch};
 use crate::output::{render, Scene};
 use crate::palette::{self, INK};
-use crate::text::{axis_formatter, draw_title, font, label_size, title_size};
+use crate::text::{axis_formatter, draw_title, font, label_size, title_size, width};
 use crate::validate;
 
 /// Options of [`draw_assignment`].
@@ -262,23 +262,78 @@ impl Scene for AssignmentScene<'_> {
         )?;
         if o.labels {
             let small = text * 0.8;
-            let off = mark + 2;
-            let robot_style = font(small)
-                .color(&ROBOT_TEXT)
-                .pos(Pos::new(HPos::Right, VPos::Bottom));
-            let target_style = font(small)
-                .color(&TARGET_TEXT)
-                .pos(Pos::new(HPos::Left, VPos::Top));
-            chart.draw_series(self.robots.iter().enumerate().map(|(i, &p)| {
-                EmptyElement::at(p) + Text::new(format!("R{i}"), (-off, -off), robot_style.clone())
-            }))?;
-            chart.draw_series(self.targets.iter().enumerate().map(|(j, &p)| {
-                EmptyElement::at(p) + Text::new(format!("T{j}"), (off, off), target_style.clone())
+            let gap = mark + 2;
+            let height = (small * 0.85).round() as i32;
+            let names: Vec<(String, (f64, f64), bool)> = self
+                .robots
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| (format!("R{i}"), p, true))
+                .chain(
+                    self.targets
+                        .iter()
+                        .enumerate()
+                        .map(|(j, &p)| (format!("T{j}"), p, false)),
+                )
+                .collect();
+            let items: Vec<LabelItem> = names
+                .iter()
+                .map(|(name, p, robot)| LabelItem {
+                    at: chart.backend_coord(p),
+                    size: (width(&chart_area, name, small) as i32, height),
+                    gap,
+                    upper_left_first: *robot,
+                })
+                .collect();
+            let mut obstacles: Vec<Box2> = items
+                .iter()
+                .map(|i| (i.at.0 - mark, i.at.1 - mark, i.at.0 + mark, i.at.1 + mark))
+                .collect();
+            // Lines too, sampled every few pixels (fewer samples for very long paths).
+            let links = self
+                .assigned
+                .iter()
+                .enumerate()
+                .map(|(r, &t)| vec![self.robots[r], self.targets[t]]);
+            let lines: Vec<Vec<(i32, i32)>> = self
+                .trajectories
+                .iter()
+                .cloned()
+                .chain(links)
+                .map(|l| l.iter().map(|p| chart.backend_coord(p)).collect())
+                .collect();
+            let length: f64 = lines
+                .iter()
+                .flat_map(|l| l.windows(2))
+                .map(|w| pixel_distance(w[0], w[1]))
+                .sum();
+            let step = (length / 20_000.0).max(4.0);
+            for line in &lines {
+                for w in line.windows(2) {
+                    let n = (pixel_distance(w[0], w[1]) / step).ceil().max(1.0) as i32;
+                    for k in 0..=n {
+                        let x = w[0].0 + (w[1].0 - w[0].0) * k / n;
+                        let y = w[0].1 + (w[1].1 - w[0].1) * k / n;
+                        obstacles.push((x - 1, y - 1, x + 2, y + 2));
+                    }
+                }
+            }
+            let (xr, yr) = chart.plotting_area().get_pixel_range();
+            let placed = place_labels(&items, &obstacles, (xr.start, yr.start, xr.end, yr.end));
+            chart.draw_series(names.iter().zip(&placed).map(|((name, p, robot), place)| {
+                let colour = if *robot { ROBOT_TEXT } else { TARGET_TEXT };
+                let style = font(small).color(&colour).pos(place.pos);
+                EmptyElement::at(*p) + Text::new(name.clone(), place.offset, style)
             }))?;
         }
         let legend_area = inset(&legend_area, (text * 0.8) as u32 + 4, 0, 8, 8);
         draw_legend(&legend_area, &entries, legend_text)
     }
+}
+
+/// Euclidean distance between two pixels.
+fn pixel_distance(a: (i32, i32), b: (i32, i32)) -> f64 {
+    f64::from(a.0 - b.0).hypot(f64::from(a.1 - b.1))
 }
 
 #[cfg(test)]

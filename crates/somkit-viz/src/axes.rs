@@ -309,6 +309,22 @@ mod tests {
     }
 
     #[test]
+    fn log_axis_key_points_do_not_repeat_powers_of_ten() {
+        let axis = LogAxis::new(0.01, 0.8);
+        let points = axis.key_points(axis.label_count());
+        assert!(
+            points.windows(2).all(|w| w[1] > w[0] * (1.0 + 1e-9)),
+            "{points:?}"
+        );
+        assert!(points.iter().any(|&p| (p - 0.1).abs() < 1e-12));
+        assert_eq!(axis.label(0.02), "0.02");
+        assert_eq!(axis.label(0.03), "");
+        assert_eq!(axis.light_lines(), 0);
+        let wide = LogAxis::new(1e-6, 1e3);
+        assert_eq!(wide.label(3e-5), "3e-5");
+    }
+
+    #[test]
     fn log_ticks_are_short() {
         assert_eq!(log_tick(0.01), "0.01");
         assert_eq!(log_tick(100.0), "100");

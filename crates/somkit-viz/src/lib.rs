@@ -51,6 +51,7 @@ mod error;
 mod grid_cells;
 mod heatmap;
 mod histogram;
+mod labels;
 mod layout;
 mod legend;
 mod map;
