@@ -52,5 +52,6 @@ pub use neighbourhood::{Kernel, Neighbourhood};
 pub use schedule::Schedule;
 pub use som::Som;
 pub use train::{
-    EpochReport, Mode, Observer, Order, Record, TimeUnit, TrainConfig, TrainReport, Trainer,
+    BatchSums, EpochReport, Mode, Observer, Order, Record, TimeUnit, TrainConfig, TrainReport,
+    Trainer,
 };

@@ -19,7 +19,7 @@
 
 use rayon::prelude::*;
 
-use crate::bmu;
+use super::sums::{batch_sums, BatchSums};
 use crate::data::Samples;
 use crate::grid::{Grid, Topology};
 use crate::matmul;
@@ -31,11 +31,12 @@ const DENSE_ROW_BLOCK: usize = 64;
 /// A GEMM does this many times more flops per second than the gather loop.
 const GEMM_ADVANTAGE: f64 = 8.0;
 
-/// Sums and counts of the samples each unit won.
+/// Sums and counts of the samples each unit won, compacted to the winning units, in f32
+/// for the products.
 pub(crate) struct UnitSums {
     /// Units that won at least one sample, increasing.
     pub won: Vec<usize>,
-    /// Per won unit: Σx (dim values), row-major, f32 from f64 sums.
+    /// Per won unit: Σx (dim values), row-major.
     pub sums: Vec<f32>,
     /// Per won unit: the count (1 column) or per-component counts (dim columns).
     pub counts: Vec<f32>,
@@ -43,75 +44,39 @@ pub(crate) struct UnitSums {
     pub count_cols: usize,
 }
 
-/// Best-matching units of all samples, grouped into per-unit sums.
-pub(crate) fn unit_sums(som: &Som, data: &Samples) -> UnitSums {
-    let dim = som.dim();
-    let units = som.units();
-    let best = bmu::search(data, som.codebook_ref(), som.distance());
-    // Counting sort of the samples by winner keeps the summation order fixed.
-    let mut starts = vec![0usize; units + 1];
-    for b in &best {
-        starts[b.first as usize + 1] += 1;
-    }
-    for k in 0..units {
-        starts[k + 1] += starts[k];
-    }
-    let mut fill = starts.clone();
-    let mut by_unit = vec![0usize; best.len()];
-    for (i, b) in best.iter().enumerate() {
-        let k = b.first as usize;
-        by_unit[fill[k]] = i;
-        fill[k] += 1;
-    }
-    let won: Vec<usize> = (0..units).filter(|&k| starts[k + 1] > starts[k]).collect();
-    let with_missing = data.has_missing();
-    let count_cols = if with_missing { dim } else { 1 };
-    let per_unit: Vec<(Vec<f32>, Vec<f32>)> = won
-        .par_iter()
-        .map(|&k| {
-            let mut sum = vec![0f64; dim];
-            let mut count = vec![0f64; count_cols];
-            for &i in &by_unit[starts[k]..starts[k + 1]] {
-                let x = data.row(i);
-                if with_missing {
-                    for c in 0..dim {
-                        if !x[c].is_nan() {
-                            sum[c] += x[c] as f64;
-                            count[c] += 1.0;
-                        }
-                    }
-                } else {
-                    for (s, v) in sum.iter_mut().zip(x) {
-                        *s += *v as f64;
-                    }
-                    count[0] += 1.0;
-                }
-            }
-            (
-                sum.into_iter().map(|v| v as f32).collect(),
-                count.into_iter().map(|v| v as f32).collect(),
-            )
-        })
-        .collect();
-    let mut sums = Vec::with_capacity(won.len() * dim);
-    let mut counts = Vec::with_capacity(won.len() * count_cols);
-    for (s, c) in per_unit {
-        sums.extend_from_slice(&s);
-        counts.extend_from_slice(&c);
-    }
-    UnitSums {
-        won,
-        sums,
-        counts,
-        count_cols,
+impl BatchSums {
+    /// The winning units' rows, converted to f32.
+    pub(crate) fn compact(&self) -> UnitSums {
+        let (dim, cc) = (self.dim(), self.count_cols());
+        let (sums, counts) = (self.sums(), self.counts());
+        let won: Vec<usize> = (0..self.units())
+            .filter(|&k| counts[k * cc..(k + 1) * cc].iter().any(|&c| c > 0.0))
+            .collect();
+        let mut s = Vec::with_capacity(won.len() * dim);
+        let mut c = Vec::with_capacity(won.len() * cc);
+        for &k in &won {
+            s.extend(sums[k * dim..(k + 1) * dim].iter().map(|v| *v as f32));
+            c.extend(counts[k * cc..(k + 1) * cc].iter().map(|v| *v as f32));
+        }
+        UnitSums {
+            won,
+            sums: s,
+            counts: c,
+            count_cols: cc,
+        }
     }
 }
 
 /// Runs one batch epoch at radius `sigma`.
 pub(super) fn epoch(som: &mut Som, data: &Samples, neighbourhood: &Neighbourhood, sigma: f64) {
-    let sums = unit_sums(som, data);
+    let sums = batch_sums(som, data).compact();
+    apply(som, &sums, neighbourhood, sigma);
+}
+
+/// Replaces the codebook by the neighbourhood-weighted means of `sums` at radius `sigma`.
+pub(super) fn apply(som: &mut Som, sums: &UnitSums, neighbourhood: &Neighbourhood, sigma: f64) {
     let way = choose(som.grid(), neighbourhood, sigma, sums.won.len());
-    smooth(som, &sums, neighbourhood, sigma, way);
+    smooth(som, sums, neighbourhood, sigma, way);
 }
 
 /// How the neighbourhood sums are computed.
@@ -177,7 +142,7 @@ fn dense_is_cheaper(grid: &Grid, radius: f64, won: usize) -> bool {
 
 /// New weights of unit `k` from numerator and denominator(s); keeps `w` where the
 /// denominator is not positive.
-fn apply(w: &mut [f32], num: &[f32], den: &[f32]) {
+fn set_mean(w: &mut [f32], num: &[f32], den: &[f32]) {
     if den.len() == 1 {
         if den[0] > 0.0 {
             let inv = 1.0 / den[0];
@@ -221,7 +186,7 @@ fn smooth_gather(som: &mut Som, sums: &UnitSums, table: &WeightTable, radius: f6
                 crate::kernels::add_scaled(&mut num, &sums.sums[r * dim..(r + 1) * dim], h);
                 crate::kernels::add_scaled(&mut den, &sums.counts[r * cc..(r + 1) * cc], h);
             });
-            apply(w, &num, &den);
+            set_mean(w, &num, &den);
         });
 }
 
@@ -253,7 +218,7 @@ fn smooth_dense(som: &mut Som, sums: &UnitSums, table: &WeightTable) {
             matmul::a_b(rows, cols, won, &h, won, &b, cols, &mut c, cols);
             for i in 0..rows {
                 let row = &c[i * cols..(i + 1) * cols];
-                apply(&mut out[i * dim..(i + 1) * dim], &row[..dim], &row[dim..]);
+                set_mean(&mut out[i * dim..(i + 1) * dim], &row[..dim], &row[dim..]);
             }
         });
 }
@@ -317,7 +282,7 @@ fn smooth_separable(som: &mut Som, sums: &UnitSums, sigma: f64) {
     som.codebook_mut()
         .par_chunks_mut(dim)
         .zip(out.par_chunks(width))
-        .for_each(|(w, row)| apply(w, &row[..dim], &row[dim..]));
+        .for_each(|(w, row)| set_mean(w, &row[..dim], &row[dim..]));
 }
 
 /// Grid rows per task in the second separable product.
@@ -331,6 +296,6 @@ pub(crate) fn smooth_with(
     sigma: f64,
     way: Smoothing,
 ) {
-    let sums = unit_sums(som, data);
+    let sums = batch_sums(som, data).compact();
     smooth(som, &sums, neighbourhood, sigma, way);
 }

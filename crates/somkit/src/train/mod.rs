@@ -24,6 +24,9 @@
 
 mod batch;
 mod online;
+mod sums;
+
+pub use sums::BatchSums;
 
 use std::ops::ControlFlow;
 use std::ops::Range;
@@ -399,6 +402,30 @@ impl Trainer {
             history: vec![entry],
             stopped: false,
         })
+    }
+
+    /// Applies one batch epoch (0-based `epoch`, which sets σ) from precomputed sums: the
+    /// map becomes the neighbourhood-weighted means of `sums`. Equal to
+    /// [`Trainer::train_epochs`] over `epoch..epoch + 1` when `sums` are those of all the
+    /// data; see [`BatchSums`] for combining sums of slices.
+    pub fn apply_batch_sums(&self, som: &mut Som, sums: &BatchSums, epoch: usize) -> Result<f64> {
+        if self.config.mode != Mode::Batch {
+            return Err(SomError::param(
+                "mode",
+                "online",
+                "batch sums are applied by a batch trainer",
+            ));
+        }
+        if sums.units() != som.units() || sums.dim() != som.dim() {
+            return Err(SomError::DimensionMismatch {
+                what: "batch sums",
+                expected: som.units() * som.dim(),
+                found: sums.units() * sums.dim(),
+            });
+        }
+        let sigma = self.sigma(epoch, 1);
+        batch::apply(som, &sums.compact(), &self.config.neighbourhood, sigma);
+        Ok(sigma)
     }
 
     /// Total schedule time and the time of `step` within `epoch`.
