@@ -98,11 +98,7 @@ impl Assignment {
     pub fn check_shape(&self, inst: &Instance) -> Result<()> {
         if self.0.len() != inst.num_robots() {
             return Err(AssignError::InvalidAssignment {
-                reason: format!(
-                    "{} entries for {} robots",
-                    self.0.len(),
-                    inst.num_robots()
-                ),
+                reason: format!("{} entries for {} robots", self.0.len(), inst.num_robots()),
             });
         }
         if let Some((i, &t)) = self

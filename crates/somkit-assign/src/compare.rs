@@ -176,7 +176,10 @@ pub fn run_comparison(cfg: &ComparisonConfig) -> Result<Comparison> {
         Ok(rows)
     };
     let per_instance: Vec<Vec<Row>> = if cfg.parallel {
-        (0..cfg.instances).into_par_iter().map(one).collect::<Result<_>>()?
+        (0..cfg.instances)
+            .into_par_iter()
+            .map(one)
+            .collect::<Result<_>>()?
     } else {
         (0..cfg.instances).map(one).collect::<Result<_>>()?
     };

@@ -33,7 +33,9 @@ pub enum AssignError {
     #[error("the instance has no targets: at least one is needed")]
     NoTargets,
     /// One target per robot with every target covered needs at least as many robots as targets.
-    #[error("{robots} robots cannot cover {targets} targets when each robot takes one target (K < M)")]
+    #[error(
+        "{robots} robots cannot cover {targets} targets when each robot takes one target (K < M)"
+    )]
     TooFewRobots {
         /// Number of robots K.
         robots: usize,

@@ -278,12 +278,13 @@ impl Instance {
                 robots.push(p);
             } else {
                 targets.push(p);
-                let d = match fields.get(3) {
-                    Some(s) if !s.is_empty() => Some(s.parse::<usize>().map_err(|_| {
-                        err(format!("demand {s:?} is not a non-negative integer"))
-                    })?),
-                    _ => None,
-                };
+                let d =
+                    match fields.get(3) {
+                        Some(s) if !s.is_empty() => Some(s.parse::<usize>().map_err(|_| {
+                            err(format!("demand {s:?} is not a non-negative integer"))
+                        })?),
+                        _ => None,
+                    };
                 demands.push(d);
             }
         }

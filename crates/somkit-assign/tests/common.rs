@@ -35,7 +35,16 @@ pub fn brute_force(
         for j in 0..inst.num_targets() {
             a[i] = Some(j);
             counts[j] += 1;
-            rec(i + 1, inst, idle, a, counts, cost + inst.distance(i, j), keep, visit);
+            rec(
+                i + 1,
+                inst,
+                idle,
+                a,
+                counts,
+                cost + inst.distance(i, j),
+                keep,
+                visit,
+            );
             counts[j] -= 1;
         }
         if idle {

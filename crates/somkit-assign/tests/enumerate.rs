@@ -90,7 +90,9 @@ fn histogram_with_a_given_range_counts_outside_values() {
     let mid = 0.5 * (full.min + full.max);
     let e = enumerate(
         &inst,
-        &EnumerationOptions::default().bins(7).range(mid, full.max + 1.0),
+        &EnumerationOptions::default()
+            .bins(7)
+            .range(mid, full.max + 1.0),
     )
     .unwrap();
     assert_eq!(e.histogram.total(), 720);
@@ -98,7 +100,9 @@ fn histogram_with_a_given_range_counts_outside_values() {
     assert_eq!(e.histogram.overflow, 0);
     let e = enumerate(
         &inst,
-        &EnumerationOptions::default().bins(3).range(full.min - 1.0, mid),
+        &EnumerationOptions::default()
+            .bins(3)
+            .range(full.min - 1.0, mid),
     )
     .unwrap();
     assert!(e.histogram.overflow > 0 && e.histogram.underflow == 0);
@@ -112,7 +116,11 @@ fn mean_and_variance_equal_hoeffding_for_square_instances() {
         let e = enumerate(&inst, &EnumerationOptions::default()).unwrap();
         let (mean, var) = stats::hoeffding(&inst).unwrap();
         assert!(close(e.mean, mean), "n = {n}");
-        assert!((e.variance - var).abs() <= 1e-9 * (1.0 + var), "n = {n}: {} vs {var}", e.variance);
+        assert!(
+            (e.variance - var).abs() <= 1e-9 * (1.0 + var),
+            "n = {n}: {} vs {var}",
+            e.variance
+        );
         assert!(close(e.mean, random::expected_random_cost(&inst).unwrap()));
     }
 }
@@ -149,7 +157,11 @@ fn refuses_before_starting_when_over_the_limit() {
         enumerate(&inst, &EnumerationOptions::default().limit(u128::MAX)),
         Err(AssignError::TooManyArrangements { .. })
     ));
-    let inst = Generator::new(4, 2).generate(1).unwrap().with_demands(vec![1, 2]).unwrap();
+    let inst = Generator::new(4, 2)
+        .generate(1)
+        .unwrap()
+        .with_demands(vec![1, 2])
+        .unwrap();
     assert!(matches!(
         enumerate(&inst, &EnumerationOptions::default()),
         Err(AssignError::DemandsNotSupported { .. })
@@ -160,7 +172,10 @@ fn refuses_before_starting_when_over_the_limit() {
         Err(AssignError::InvalidParameter { name: "bins", .. })
     ));
     assert!(matches!(
-        enumerate(&inst, &EnumerationOptions::default().query(Assignment::new(vec![0, 0, 0, 0]))),
+        enumerate(
+            &inst,
+            &EnumerationOptions::default().query(Assignment::new(vec![0, 0, 0, 0]))
+        ),
         Err(AssignError::InvalidAssignment { .. })
     ));
 }

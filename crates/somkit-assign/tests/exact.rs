@@ -61,7 +61,9 @@ fn exact_demands_with_idle_robots_equal_brute_force() {
         }
         assert_eq!(counts, demands);
         let mut best = f64::INFINITY;
-        brute_force(&inst, true, &|c| c == &demands[..], &mut |c, _| best = best.min(c));
+        brute_force(&inst, true, &|c| c == &demands[..], &mut |c, _| {
+            best = best.min(c)
+        });
         assert!(close(a.cost, best));
     }
 }
@@ -75,7 +77,9 @@ fn maximum_equals_brute_force_maximum() {
         let inst = random_instance(&mut r, k, m);
         let s = exact::solve_max(&inst).unwrap();
         s.assignment.check(&inst).unwrap();
-        let worst = all_costs(&inst).into_iter().fold(f64::NEG_INFINITY, f64::max);
+        let worst = all_costs(&inst)
+            .into_iter()
+            .fold(f64::NEG_INFINITY, f64::max);
         assert!(close(s.cost, worst));
     }
 }
@@ -151,7 +155,10 @@ fn bad_problems_are_refused() {
     let inst = Instance::new(vec![p], vec![p, p]).unwrap();
     assert_eq!(
         exact::solve(&inst).unwrap_err(),
-        AssignError::TooFewRobots { robots: 1, targets: 2 }
+        AssignError::TooFewRobots {
+            robots: 1,
+            targets: 2
+        }
     );
     let inst = Instance::new(vec![p, p, p], vec![p, p])
         .unwrap()
@@ -159,11 +166,17 @@ fn bad_problems_are_refused() {
         .unwrap();
     assert_eq!(
         exact::solve(&inst).unwrap_err(),
-        AssignError::DemandsExceedRobots { total: 4, robots: 3 }
+        AssignError::DemandsExceedRobots {
+            total: 4,
+            robots: 3
+        }
     );
     assert!(matches!(
         CostMatrix::new(2, 2, vec![0.0, f64::NAN, 1.0, 1.0]),
         Err(AssignError::NonFiniteCost { row: 0, col: 1, .. })
     ));
-    assert!(matches!(CostMatrix::new(2, 2, vec![0.0; 3]), Err(AssignError::BadShape { .. })));
+    assert!(matches!(
+        CostMatrix::new(2, 2, vec![0.0; 3]),
+        Err(AssignError::BadShape { .. })
+    ));
 }

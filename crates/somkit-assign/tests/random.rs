@@ -38,7 +38,9 @@ fn samples_are_uniform_over_arrangements() {
 #[test]
 fn expected_cost_equals_enumerated_mean() {
     for (k, m) in [(6, 3), (7, 2), (5, 5), (8, 4)] {
-        let inst = Generator::new(k, m).generate(k as u64 * 31 + m as u64).unwrap();
+        let inst = Generator::new(k, m)
+            .generate(k as u64 * 31 + m as u64)
+            .unwrap();
         let e = enumerate(&inst, &EnumerationOptions::default()).unwrap();
         let x = expected_random_cost(&inst).unwrap();
         assert!((e.mean - x).abs() < 1e-9 * x, "{k}x{m}");

@@ -16,7 +16,10 @@ fn check_outcome(inst: &Instance, p: &KNeuronParams) {
     assert_eq!(out.trajectories.len(), inst.num_robots());
     for (i, t) in out.trajectories.iter().enumerate() {
         assert_eq!(t[0], inst.robots()[i]);
-        assert_eq!(*t.last().unwrap(), inst.targets()[out.assignment.target_of(i)]);
+        assert_eq!(
+            *t.last().unwrap(),
+            inst.targets()[out.assignment.target_of(i)]
+        );
     }
     assert!(out.travelled >= out.cost - 1e-9);
     assert!(out.epochs >= 1 && out.epochs <= p.max_epochs);
@@ -78,12 +81,15 @@ fn the_same_seed_gives_the_same_run() {
 fn report_preset_runs_eight_epochs() {
     let inst = Generator::new(7, 7).side(8.0).generate(5).unwrap();
     let p = KNeuronParams::report_preset();
-    assert_eq!((p.beta, p.alpha, p.g0, p.radius, p.max_epochs), (0.5, 0.05, 10.0, 0.4, 8));
+    assert_eq!(
+        (p.beta, p.alpha, p.g0, p.radius, p.max_epochs),
+        (0.5, 0.05, 10.0, 0.4, 8)
+    );
     assert_eq!(p.scaling, Scaling::Raw);
     let out = KNeuronSom::new(p).unwrap().solve(&inst).unwrap();
     assert_eq!(out.epochs, 8);
     assert!(!out.converged);
-    assert_eq!(out.trajectories[0].len() >= 9, true);
+    assert!(out.trajectories[0].len() >= 9);
 }
 
 #[test]
@@ -111,13 +117,55 @@ fn trajectories_can_be_left_out() {
 #[test]
 fn bad_parameters_are_refused() {
     for (p, name) in [
-        (KNeuronParams { beta: 0.0, ..KNeuronParams::default() }, "beta"),
-        (KNeuronParams { alpha: 1.0, ..KNeuronParams::default() }, "alpha"),
-        (KNeuronParams { g0: f64::NAN, ..KNeuronParams::default() }, "g0"),
-        (KNeuronParams { radius: -1.0, ..KNeuronParams::default() }, "radius"),
-        (KNeuronParams { eta: 0.5, ..KNeuronParams::default() }, "eta"),
-        (KNeuronParams { epsilon: Some(-1.0), ..KNeuronParams::default() }, "epsilon"),
-        (KNeuronParams { max_epochs: 0, ..KNeuronParams::default() }, "max_epochs"),
+        (
+            KNeuronParams {
+                beta: 0.0,
+                ..KNeuronParams::default()
+            },
+            "beta",
+        ),
+        (
+            KNeuronParams {
+                alpha: 1.0,
+                ..KNeuronParams::default()
+            },
+            "alpha",
+        ),
+        (
+            KNeuronParams {
+                g0: f64::NAN,
+                ..KNeuronParams::default()
+            },
+            "g0",
+        ),
+        (
+            KNeuronParams {
+                radius: -1.0,
+                ..KNeuronParams::default()
+            },
+            "radius",
+        ),
+        (
+            KNeuronParams {
+                eta: 0.5,
+                ..KNeuronParams::default()
+            },
+            "eta",
+        ),
+        (
+            KNeuronParams {
+                epsilon: Some(-1.0),
+                ..KNeuronParams::default()
+            },
+            "epsilon",
+        ),
+        (
+            KNeuronParams {
+                max_epochs: 0,
+                ..KNeuronParams::default()
+            },
+            "max_epochs",
+        ),
     ] {
         match KNeuronSom::new(p) {
             Err(AssignError::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
@@ -126,7 +174,9 @@ fn bad_parameters_are_refused() {
     }
     let inst = Generator::new(2, 3).generate(1).unwrap();
     assert!(matches!(
-        KNeuronSom::new(KNeuronParams::default()).unwrap().solve(&inst),
+        KNeuronSom::new(KNeuronParams::default())
+            .unwrap()
+            .solve(&inst),
         Err(AssignError::TooFewRobots { .. })
     ));
 }

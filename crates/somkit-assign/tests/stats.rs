@@ -6,9 +6,15 @@ use somkit_assign::stats::{
 fn anderson_darling_matches_a_known_value() {
     // Reference: scipy.stats.anderson gives A² = 0.946772 for this sample; the adjusted
     // statistic and the D'Agostino-Stephens p-value follow from it.
-    let x = [148.0, 154.0, 158.0, 160.0, 161.0, 162.0, 166.0, 170.0, 182.0, 195.0, 236.0];
+    let x = [
+        148.0, 154.0, 158.0, 160.0, 161.0, 162.0, 166.0, 170.0, 182.0, 195.0, 236.0,
+    ];
     let ad = anderson_darling(&x).unwrap();
-    assert!((ad.statistic - 0.9467718795988862).abs() < 1e-9, "{}", ad.statistic);
+    assert!(
+        (ad.statistic - 0.9467718795988862).abs() < 1e-9,
+        "{}",
+        ad.statistic
+    );
     assert!((ad.adjusted - 1.028929769977302).abs() < 1e-9);
     assert!((ad.p_value - 0.010454024005147776).abs() < 1e-9);
     // Small p: evidence against normality at 5 %, not at 1 %.
@@ -36,7 +42,14 @@ fn z_scores_and_percentiles() {
 fn hoeffding_small_case_by_hand() {
     // 3 x 3: the six permutation costs of this matrix
     let d = [1.0, 2.0, 4.0, 3.0, 1.0, 5.0, 2.0, 6.0, 1.0];
-    let perms = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+    let perms = [
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ];
     let costs: Vec<f64> = perms
         .iter()
         .map(|p| (0..3).map(|i| d[i * 3 + p[i]]).sum())
@@ -50,6 +63,8 @@ fn hoeffding_small_case_by_hand() {
 #[test]
 fn qq_points_are_sorted() {
     let q = qq_normal(&[3.0, 1.0, 2.0, 5.0, 4.0]);
-    assert!(q.windows(2).all(|w| w[0].theoretical < w[1].theoretical && w[0].observed <= w[1].observed));
+    assert!(q
+        .windows(2)
+        .all(|w| w[0].theoretical < w[1].theoretical && w[0].observed <= w[1].observed));
     assert!((q[2].theoretical).abs() < 1e-12);
 }

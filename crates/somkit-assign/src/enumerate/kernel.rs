@@ -97,8 +97,13 @@ impl Binning {
     #[inline(always)]
     pub(crate) fn slot(&self, q: i64) -> usize {
         let d = q.wrapping_sub(self.lo);
-        let inside = ((d.clamp(0, self.range) as u64 as u128 * self.mult as u128) >> 64) as usize + 1;
-        let s = if d > self.range { self.bins + 1 } else { inside };
+        let inside =
+            ((d.clamp(0, self.range) as u64 as u128 * self.mult as u128) >> 64) as usize + 1;
+        let s = if d > self.range {
+            self.bins + 1
+        } else {
+            inside
+        };
         if d < 0 {
             0
         } else {
@@ -185,7 +190,12 @@ pub(crate) struct BlockContext<'a> {
 /// sums C, Σ_π X = (L−1)!·T and Σ_π X² = (L−1)!·Q + (L−2)!·(T² − ΣR² − ΣC² + Q).
 /// Intermediate terms may exceed i128; the arithmetic is modular and the totals fit, so
 /// they are exact.
-fn block_moments(ctx: &BlockContext<'_>, block: &[i64; STRIDE * STRIDE], base: i64, acc: &mut Accumulator) {
+fn block_moments(
+    ctx: &BlockContext<'_>,
+    block: &[i64; STRIDE * STRIDE],
+    base: i64,
+    acc: &mut Accumulator,
+) {
     let len = ctx.table.len;
     let mut t: i128 = 0;
     let mut q: i128 = 0;
@@ -208,7 +218,11 @@ fn block_moments(ctx: &BlockContext<'_>, block: &[i64; STRIDE * STRIDE], base: i
     let (sx, sxx) = if len == 1 {
         (t, q)
     } else {
-        let pairs = t.wrapping_mul(t).wrapping_sub(rr).wrapping_sub(cc).wrapping_add(q);
+        let pairs = t
+            .wrapping_mul(t)
+            .wrapping_sub(rr)
+            .wrapping_sub(cc)
+            .wrapping_add(q);
         (
             fact(len - 1) * t,
             (fact(len - 1) * q).wrapping_add(fact(len - 2).wrapping_mul(pairs)),
@@ -248,16 +262,27 @@ pub(crate) fn run_block(
     // The extremes' positions are looked up again only when they improve (rarely).
     if block_min.0 < acc.min {
         acc.min = block_min.0;
-        acc.argmin = Position { item, step: find_step(ctx, block, cost, block_min.0) };
+        acc.argmin = Position {
+            item,
+            step: find_step(ctx, block, cost, block_min.0),
+        };
     }
     if block_min.1 > acc.max {
         acc.max = block_min.1;
-        acc.argmax = Position { item, step: find_step(ctx, block, cost, block_min.1) };
+        acc.argmax = Position {
+            item,
+            step: find_step(ctx, block, cost, block_min.1),
+        };
     }
 }
 
 /// First step of the block whose cost is `target`.
-fn find_step(ctx: &BlockContext<'_>, block: &[i64; STRIDE * STRIDE], mut cost: i64, target: i64) -> u32 {
+fn find_step(
+    ctx: &BlockContext<'_>,
+    block: &[i64; STRIDE * STRIDE],
+    mut cost: i64,
+    target: i64,
+) -> u32 {
     if cost == target {
         return 0;
     }

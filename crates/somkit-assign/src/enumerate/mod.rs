@@ -488,3 +488,78 @@ fn reconstruct(plan: &Plan, table: &HeapTable, at: Position) -> Assignment {
     debug_assert_eq!(of_block.len(), head + plan.block);
     Assignment::new(partition.iter().map(|&b| of_block[b]).collect())
 }
+
+/// Every arrangement's cost, in a vector — for spaces small enough to keep (a normality
+/// test or QQ plot over the whole space, as for the report's 7 × 7 case). The
+/// [`enumerate`] pass itself never materialises anything; this refuses, before starting,
+/// when there are more than `limit` arrangements.
+///
+/// ```
+/// use somkit_assign::enumerate::all_costs;
+/// use somkit_assign::generate::Generator;
+/// let inst = Generator::new(4, 3).generate(2)?;
+/// assert_eq!(all_costs(&inst, 1_000_000)?.len(), 36);
+/// # Ok::<(), somkit_assign::AssignError>(())
+/// ```
+pub fn all_costs(inst: &Instance, limit: u128) -> Result<Vec<f64>> {
+    if inst.demands().is_some() {
+        return Err(AssignError::DemandsNotSupported {
+            operation: "all_costs",
+        });
+    }
+    inst.check_cover()?;
+    let (k, m) = (inst.num_robots(), inst.num_targets());
+    let count = arrangement_count(k, m);
+    match count {
+        Some(c) if c <= limit => {}
+        _ => {
+            return Err(AssignError::TooManyArrangements {
+                count: count.map_or_else(|| "more than 2^128".to_string(), |c| c.to_string()),
+                limit,
+            })
+        }
+    }
+    let d = inst.distance_matrix();
+    let mut out = Vec::with_capacity(count.unwrap_or(0) as usize);
+    let mut counts = vec![0usize; m];
+    // Depth-first over robots; a branch is cut when the robots left cannot cover the
+    // targets still uncovered.
+    #[allow(clippy::too_many_arguments)]
+    fn rec(
+        i: usize,
+        k: usize,
+        m: usize,
+        d: &[f64],
+        counts: &mut [usize],
+        uncovered: usize,
+        cost: f64,
+        out: &mut Vec<f64>,
+    ) {
+        if i == k {
+            if uncovered == 0 {
+                out.push(cost);
+            }
+            return;
+        }
+        if k - i < uncovered {
+            return;
+        }
+        for j in 0..m {
+            let newly = usize::from(counts[j] == 0);
+            counts[j] += 1;
+            rec(
+                i + 1,
+                k,
+                m,
+                d,
+                counts,
+                uncovered - newly,
+                cost + d[i * m + j],
+                out,
+            );
+            counts[j] -= 1;
+        }
+    }
+    rec(0, k, m, &d, &mut counts, m, 0.0, &mut out);
+    Ok(out)
+}

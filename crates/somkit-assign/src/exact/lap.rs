@@ -48,7 +48,11 @@ impl CostMatrix {
     }
 
     /// A matrix whose entry (i, j) is `f(i, j)`.
-    pub fn from_fn(rows: usize, cols: usize, mut f: impl FnMut(usize, usize) -> f64) -> Result<Self> {
+    pub fn from_fn(
+        rows: usize,
+        cols: usize,
+        mut f: impl FnMut(usize, usize) -> f64,
+    ) -> Result<Self> {
         let mut data = Vec::with_capacity(rows * cols);
         for i in 0..rows {
             for j in 0..cols {
@@ -292,7 +296,8 @@ pub(crate) fn solve_square(n: usize, c: &[f64]) -> Vec<usize> {
                 last = low;
                 min = d[collist[up]];
                 up += 1;
-                for k in up..n {
+                let first = up;
+                for k in first..n {
                     let j = collist[k];
                     let h = d[j];
                     if h <= min {
@@ -348,9 +353,7 @@ pub(crate) fn solve_square(n: usize, c: &[f64]) -> Vec<usize> {
         loop {
             let i = pred[j];
             colsol[j] = i;
-            let next = rowsol[i];
-            rowsol[i] = j;
-            j = next;
+            std::mem::swap(&mut rowsol[i], &mut j);
             if i == freerow {
                 break;
             }

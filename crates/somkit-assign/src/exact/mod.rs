@@ -85,16 +85,22 @@ fn solve_objective(inst: &Instance, obj: Objective) -> Result<Solution> {
         })
         .collect();
     let mut data = Vec::with_capacity(k * k);
-    for i in 0..k {
+    for (i, &free) in free_target.iter().enumerate() {
         data.extend(slots.iter().map(|&j| sign * inst.distance(i, j)));
-        let free_cost = sign * inst.distance(i, free_target[i]);
+        let free_cost = sign * inst.distance(i, free);
         data.extend(std::iter::repeat_n(free_cost, k - slots.len()));
     }
     let rowsol = lap::solve_square(k, &data);
     let targets: Vec<usize> = rowsol
         .iter()
         .enumerate()
-        .map(|(i, &c)| if c < slots.len() { slots[c] } else { free_target[i] })
+        .map(|(i, &c)| {
+            if c < slots.len() {
+                slots[c]
+            } else {
+                free_target[i]
+            }
+        })
         .collect();
     let assignment = Assignment::new(targets);
     let cost = assignment.cost(inst);

@@ -235,7 +235,7 @@ impl KNeuronSom {
                 let rw = weights[winner];
                 for (w, &done) in weights.iter_mut().zip(&won) {
                     let d2 = w.distance_squared(rw);
-                    if !done && d2 < r2 || d2 == 0.0 && !done {
+                    if !done && (d2 < r2 || d2 == 0.0) {
                         if w.distance_squared(t) < snap2 {
                             *w = t;
                         } else {

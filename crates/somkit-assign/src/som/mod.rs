@@ -94,8 +94,7 @@ pub(crate) fn finish(
     for j in on.iter().flatten() {
         counts[*j] += 1;
     }
-    let feasible =
-        on.iter().all(Option::is_some) && (0..m).all(|j| counts[j] >= inst.demand(j));
+    let feasible = on.iter().all(Option::is_some) && (0..m).all(|j| counts[j] >= inst.demand(j));
     let (targets, completion) = if feasible {
         (on.into_iter().flatten().collect::<Vec<_>>(), None)
     } else {
