@@ -5,6 +5,7 @@
 //! - `lap_time time FILE [repeats]`: solves the instance's N × N distance matrix with this
 //!   crate's solver and with the `lapjv` crate, and prints the best time of each in
 //!   seconds as JSON.
+//! - `lap_time solve FILE`: solves with this crate's solver only and prints the cost.
 use std::time::Instant;
 
 use somkit_assign::exact::{lap, CostMatrix};
@@ -49,7 +50,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 sol.cost
             );
         }
-        _ => eprintln!("usage: lap_time write DIR N... | lap_time time FILE [repeats]"),
+        Some("solve") => {
+            // This crate's solver only, for CPU-time measurements.
+            let inst = Instance::from_json(&std::fs::read_to_string(&args[1])?)?;
+            let n = inst.num_robots();
+            let m = CostMatrix::new(n, inst.num_targets(), inst.distance_matrix())?;
+            println!("{}", lap::solve(&m).cost);
+        }
+        _ => eprintln!(
+            "usage: lap_time write DIR N... | lap_time time FILE [repeats] | lap_time solve FILE"
+        ),
     }
     Ok(())
 }

@@ -179,3 +179,35 @@ fn refuses_before_starting_when_over_the_limit() {
         Err(AssignError::InvalidAssignment { .. })
     ));
 }
+
+#[test]
+fn larger_spaces_agree_with_the_exact_solver() {
+    // More than 7 targets: permutation prefixes outside the swap table, and K > M: set
+    // partitions times permutations.
+    for (k, m, seed) in [(9, 9, 1u64), (9, 8, 2), (10, 8, 3)] {
+        let inst = Generator::new(k, m).generate(seed).unwrap();
+        let opt = exact::solve(&inst).unwrap();
+        let worst = exact::solve_max(&inst).unwrap();
+        let e = enumerate(
+            &inst,
+            &EnumerationOptions::default()
+                .bins(50)
+                .query(opt.assignment.clone())
+                .query(worst.assignment.clone()),
+        )
+        .unwrap();
+        assert_eq!(e.count, arrangement_count(k, m).unwrap());
+        assert_eq!(e.histogram.total(), e.count);
+        assert!(
+            close(e.min, opt.cost) && close(e.max, worst.cost),
+            "{k}x{m}"
+        );
+        assert!(close(e.argmin.cost(&inst), opt.cost));
+        assert!(close(e.argmax.cost(&inst), worst.cost));
+        e.argmin.check(&inst).unwrap();
+        e.argmax.check(&inst).unwrap();
+        assert_eq!(e.ranks[0].cheaper, 0);
+        assert_eq!(e.ranks[1].cheaper + e.ranks[1].equal, e.count as u64);
+        assert!(close(e.mean, random::expected_random_cost(&inst).unwrap()));
+    }
+}

@@ -14,8 +14,8 @@
 //!
 //! The papers work in a 1 × 1 workspace; with [`Scaling::UnitBox`] (the default) all
 //! distances are divided by the larger side of the instance's bounding box, so r, ε and the
-//! width G are in those units. After the dynamics, [`super::finish`] makes the result
-//! feasible and reports whether it had to.
+//! width G are in those units. After the dynamics, the completion shared by the SOM
+//! solvers (see [`super`]) makes the result feasible and reports whether it had to.
 
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
