@@ -1,0 +1,286 @@
+//! Flags shared by several subcommands, and how they become validated settings.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, ValueEnum};
+use somkit_assign::generate::Generator;
+use somkit_assign::som::KNeuronParams;
+use somkit_assign::Instance;
+use somkit_io::csv::{CsvOptions, Header};
+use somkit_io::idx::IdxOptions;
+use somkit_io::{Dataset, Format, LoadOptions};
+
+/// Flags every subcommand takes.
+#[derive(Args, Debug, Clone, Default)]
+pub struct Common {
+    /// Seed of every random choice (the same seed gives the same results).
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    pub seed: u64,
+    /// Folder the results are written to (created when needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print one JSON object on standard output instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// No progress bars or messages on standard error.
+    #[arg(long, short)]
+    pub quiet: bool,
+    /// Also write every picture as SVG beside its PNG.
+    #[arg(long)]
+    pub svg: bool,
+}
+
+impl Common {
+    /// The output folder: `--out`, or `default` in the current folder.
+    pub fn out_dir(&self, default: &str) -> PathBuf {
+        self.out.clone().unwrap_or_else(|| PathBuf::from(default))
+    }
+}
+
+/// Where the bundled datasets are.
+#[derive(Args, Debug, Clone, Default)]
+pub struct DataArgs {
+    /// Folder holding the bundled datasets (`colors/`, `mnist-10k/`); default: the
+    /// `SOMKIT_DATA` environment variable, else the `data/` folder of the source tree.
+    #[arg(long, value_name = "DIR")]
+    pub data_dir: Option<PathBuf>,
+}
+
+/// Whether a CSV file starts with a header row.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum HeaderArg {
+    /// Decide from the first row.
+    #[default]
+    Auto,
+    /// The first row is a header.
+    Yes,
+    /// The first row is data.
+    No,
+}
+
+/// A data file and how to read it.
+#[derive(Args, Debug, Clone, Default)]
+pub struct InputArgs {
+    /// Data file: CSV (`.csv`, `.tsv`, also gzip), NPY (`.npy`, f32/f64) or IDX (MNIST
+    /// format, `*-ubyte`, `.idx`, `.gz`).
+    #[arg(long, value_name = "FILE")]
+    pub input: PathBuf,
+    /// CSV column holding the labels, by header name or 0-based index.
+    #[arg(long, value_name = "COL")]
+    pub labels: Option<String>,
+    /// IDX file holding one label per sample (for IDX inputs such as MNIST).
+    #[arg(long, value_name = "FILE")]
+    pub label_file: Option<PathBuf>,
+    /// Whether the CSV file starts with a header row.
+    #[arg(long, value_enum, default_value_t = HeaderArg::Auto)]
+    pub header: HeaderArg,
+    /// CSV delimiter (one character; `tab` for a tab).
+    #[arg(long, value_name = "CHAR", default_value = ",")]
+    pub delimiter: String,
+    /// Keep IDX bytes as 0–255 instead of scaling them to [0, 1].
+    #[arg(long)]
+    pub raw_bytes: bool,
+    /// Treat empty cells, `NA` and `nan` as missing values instead of refusing them.
+    #[arg(long)]
+    pub allow_missing: bool,
+}
+
+/// A checked description of how to load a data file.
+#[derive(Debug, Clone)]
+pub struct InputSpec {
+    /// The data file.
+    pub path: PathBuf,
+    /// Options for the loader.
+    pub options: LoadOptions,
+    /// IDX labels file, if any.
+    pub label_file: Option<PathBuf>,
+    /// Whether NaN values are missing values (else an error).
+    pub allow_missing: bool,
+    /// Whether labels were asked for.
+    pub wants_labels: bool,
+}
+
+impl InputArgs {
+    /// Checks the flags (file exists, format known, delimiter one byte).
+    pub fn spec(&self) -> Result<InputSpec> {
+        if !self.input.is_file() {
+            bail!("input file {} does not exist", self.input.display());
+        }
+        let format = Format::from_path(&self.input).with_context(|| {
+            format!(
+                "cannot tell the format of {}: the name must end in .csv, .tsv, .npy, .idx, ubyte or .gz",
+                self.input.display()
+            )
+        })?;
+        let delimiter = match self.delimiter.as_str() {
+            "tab" | "\\t" => b'\t',
+            d if d.len() == 1 => d.as_bytes()[0],
+            d => bail!("--delimiter must be one character (or `tab`), not {d:?}"),
+        };
+        let header = match self.header {
+            HeaderArg::Auto => Header::Auto,
+            HeaderArg::Yes => Header::Present,
+            HeaderArg::No => Header::Absent,
+        };
+        let mut csv = CsvOptions::new().header(header).delimiter(delimiter);
+        if let Some(col) = &self.labels {
+            if format != Format::Csv {
+                bail!("--labels names a CSV column; for IDX data give --label-file");
+            }
+            csv = match col.parse::<usize>() {
+                Ok(i) => csv.label_index(i),
+                Err(_) => csv.label_name(col.clone()),
+            };
+        }
+        if let Some(f) = &self.label_file {
+            if format != Format::Idx {
+                bail!("--label-file is for IDX data; for CSV give --labels COL");
+            }
+            if !f.is_file() {
+                bail!("label file {} does not exist", f.display());
+            }
+        }
+        let options = LoadOptions::new()
+            .csv(csv)
+            .idx(IdxOptions::new().scale_u8(!self.raw_bytes));
+        Ok(InputSpec {
+            path: self.input.clone(),
+            options,
+            label_file: self.label_file.clone(),
+            allow_missing: self.allow_missing,
+            wants_labels: self.labels.is_some() || self.label_file.is_some(),
+        })
+    }
+}
+
+impl InputSpec {
+    /// Loads the data (and labels) and checks the values.
+    pub fn load(&self) -> Result<Dataset> {
+        let data = match &self.label_file {
+            Some(labels) => {
+                somkit_io::idx::load_labelled(&self.path, labels, self.options.idx_options())
+            }
+            None => somkit_io::load(&self.path, &self.options),
+        }
+        .with_context(|| format!("cannot load {}", self.path.display()))?;
+        let samples = if self.allow_missing {
+            somkit::Samples::with_missing(data.values(), data.dim())
+        } else {
+            somkit::Samples::new(data.values(), data.dim())
+        };
+        samples.with_context(|| {
+            let hint = if self.allow_missing {
+                ""
+            } else {
+                " (give --allow-missing to treat NaN as missing)"
+            };
+            format!("bad values in {}{hint}", self.path.display())
+        })?;
+        Ok(data)
+    }
+}
+
+/// Where an assignment instance comes from.
+#[derive(Args, Debug, Clone, Default)]
+pub struct InstanceArgs {
+    /// Instance file: JSON (`{"robots": [[x, y], ...], "targets": [...]}`) or CSV
+    /// (`kind,x,y` lines, kind `robot` or `target`).
+    #[arg(
+        long,
+        value_name = "FILE",
+        conflicts_with = "random",
+        required_unless_present = "random"
+    )]
+    pub instance: Option<PathBuf>,
+    /// A seeded random instance of K robots and M targets (seed from `--seed`).
+    #[arg(long, num_args = 2, value_names = ["K", "M"])]
+    pub random: Option<Vec<usize>>,
+    /// Side of the square a random instance is drawn in.
+    #[arg(long, default_value_t = 1.0, value_name = "S")]
+    pub side: f64,
+}
+
+impl InstanceArgs {
+    /// Reads or generates the instance.
+    pub fn instance(&self, seed: u64) -> Result<Instance> {
+        match (&self.instance, &self.random) {
+            (Some(path), _) => read_instance(path),
+            (None, Some(km)) => {
+                let (k, m) = (km[0], km[1]);
+                if !(self.side.is_finite() && self.side > 0.0) {
+                    bail!("--side must be a positive number, not {}", self.side);
+                }
+                Generator::new(k, m)
+                    .side(self.side)
+                    .generate(seed)
+                    .with_context(|| format!("cannot generate a random {k} x {m} instance"))
+            }
+            (None, None) => bail!("give --instance FILE or --random K M"),
+        }
+    }
+}
+
+/// Reads an instance from a JSON or CSV file (by extension; JSON when unsure).
+pub fn read_instance(path: &Path) -> Result<Instance> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read instance file {}", path.display()))?;
+    let is_csv = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    let inst = if is_csv {
+        Instance::from_csv(&text)
+    } else {
+        Instance::from_json(&text)
+    };
+    inst.with_context(|| format!("bad instance file {}", path.display()))
+}
+
+/// Which parameter set the K-neuron SOM starts from.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SomPreset {
+    /// The defaults of Zhu & Yang (2006) in a 1 x 1 workspace, run to convergence.
+    #[default]
+    Paper,
+    /// The report's code: beta 0.5, r 0.4, a fixed 8 epochs, raw coordinates.
+    Report,
+}
+
+/// Settings of the K-neuron SOM solver.
+#[derive(Args, Debug, Clone, Default)]
+pub struct SomArgs {
+    /// Parameter set of the K-neuron SOM.
+    #[arg(long, value_enum, default_value_t = SomPreset::Paper)]
+    pub preset: SomPreset,
+    /// Learning rate beta (overrides the preset).
+    #[arg(long, value_name = "B")]
+    pub beta: Option<f64>,
+    /// Neighbourhood cut-off radius r between weights (overrides the preset).
+    #[arg(long, value_name = "R")]
+    pub radius: Option<f64>,
+    /// Maximum number of epochs (overrides the preset).
+    #[arg(long, value_name = "N")]
+    pub max_epochs: Option<usize>,
+}
+
+impl SomArgs {
+    /// The checked parameters, seeded with `seed`.
+    pub fn params(&self, seed: u64) -> Result<KNeuronParams> {
+        let mut p = match self.preset {
+            SomPreset::Paper => KNeuronParams::default(),
+            SomPreset::Report => KNeuronParams::report_preset(),
+        }
+        .with_seed(seed);
+        if let Some(b) = self.beta {
+            p.beta = b;
+        }
+        if let Some(r) = self.radius {
+            p.radius = r;
+        }
+        if let Some(e) = self.max_epochs {
+            p.max_epochs = e;
+        }
+        p.check().context("bad SOM parameters")?;
+        Ok(p)
+    }
+}

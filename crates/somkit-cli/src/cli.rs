@@ -1,0 +1,52 @@
+//! The command-line grammar: one subcommand per job.
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+
+use crate::commands::{assign, classify, colors, digits, enumerate, map, reproduce, train};
+
+/// Self-organizing maps and SOM-based multi-robot task assignment.
+#[derive(Parser, Debug)]
+#[command(name = "somkit", version, propagate_version = true)]
+pub struct Cli {
+    /// The job to run.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Train a map on a data file; write the model, metrics.json and pictures.
+    Train(train::TrainArgs),
+    /// Best-matching unit and distance of every sample under a saved model.
+    Map(map::MapArgs),
+    /// Label samples with a labelled model (majority vote of the best-matching unit).
+    Classify(classify::ClassifyArgs),
+    /// The report's colour experiments: 5 greys, 16 colours, learning rate against convergence.
+    Colors(colors::ColorsArgs),
+    /// The report's MNIST experiment: feature map, loss per learning-rate schedule, accuracy.
+    Digits(digits::DigitsArgs),
+    /// Assign robots to targets with the SOM, exactly, or at random, and draw the result.
+    Assign(assign::AssignArgs),
+    /// Enumerate every arrangement of an instance: count, moments, histogram, normality.
+    Enumerate(enumerate::EnumerateArgs),
+    /// Run every experiment of the report and write REPORT.md beside the pictures.
+    Reproduce(reproduce::ReproduceArgs),
+}
+
+impl Command {
+    /// Runs the subcommand.
+    pub fn run(self) -> Result<()> {
+        match self {
+            Command::Train(a) => train::run(a),
+            Command::Map(a) => map::run(a),
+            Command::Classify(a) => classify::run(a),
+            Command::Colors(a) => colors::run(a),
+            Command::Digits(a) => digits::run(a),
+            Command::Assign(a) => assign::run(a),
+            Command::Enumerate(a) => enumerate::run(a),
+            Command::Reproduce(a) => reproduce::run(a),
+        }
+    }
+}

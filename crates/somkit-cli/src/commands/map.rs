@@ -1,0 +1,138 @@
+//! `somkit map`: the best-matching unit and its distance for every sample, under a saved
+//! model.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use serde::Serialize;
+use somkit::{Samples, Som};
+
+use crate::args::{Common, InputArgs};
+use crate::output::{print_json, OutDir};
+use crate::progress::Progress;
+
+/// Flags of `somkit map`.
+#[derive(Args, Debug, Clone)]
+pub struct MapArgs {
+    /// A model written by `somkit train`.
+    #[arg(long, value_name = "FILE")]
+    pub model: PathBuf,
+    /// The data to map.
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// Common flags. Without `--out`, the table goes to standard output as CSV.
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// One sample's best-matching unit.
+#[derive(Debug, Clone, Serialize)]
+pub struct Mapped {
+    /// Sample index (0-based).
+    pub sample: usize,
+    /// Unit index (row-major).
+    pub unit: usize,
+    /// The unit's row.
+    pub row: usize,
+    /// The unit's column.
+    pub col: usize,
+    /// Distance between the sample and the unit's codebook vector.
+    pub distance: f64,
+    /// The sample's label, when the input has labels.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
+}
+
+/// Loads a model with a clear error.
+pub fn load_model(path: &std::path::Path) -> Result<Som> {
+    Som::load(path).with_context(|| format!("cannot load the model {}", path.display()))
+}
+
+/// The mapped samples as CSV text.
+pub fn csv_text(rows: &[Mapped]) -> String {
+    let labelled = rows.iter().any(|r| r.label.is_some());
+    let mut s = String::from(if labelled {
+        "sample,unit,row,col,distance,label\n"
+    } else {
+        "sample,unit,row,col,distance\n"
+    });
+    for r in rows {
+        s.push_str(&format!(
+            "{},{},{},{},{}",
+            r.sample, r.unit, r.row, r.col, r.distance
+        ));
+        if let Some(l) = &r.label {
+            s.push(',');
+            s.push_str(&csv_cell(l));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// A CSV cell, quoted when needed.
+pub fn csv_cell(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// Runs `somkit map`.
+pub fn run(args: MapArgs) -> Result<()> {
+    let spec = args.input.spec()?;
+    let progress = Progress::new(args.common.quiet);
+    let som = load_model(&args.model)?;
+    let data = spec.load()?;
+    let samples = if spec.allow_missing {
+        Samples::with_missing(data.values(), data.dim())?
+    } else {
+        Samples::new(data.values(), data.dim())?
+    };
+    let bmus = som
+        .bmus(&samples)
+        .with_context(|| format!("cannot map {} onto the model", spec.path.display()))?;
+    let rows: Vec<Mapped> = bmus
+        .iter()
+        .enumerate()
+        .map(|(i, b)| {
+            let (row, col) = som.grid().coords(b.unit);
+            Mapped {
+                sample: i,
+                unit: b.unit,
+                row,
+                col,
+                distance: b.distance,
+                label: data.labels().map(|l| l[i].clone()),
+            }
+        })
+        .collect();
+    let mean = rows.iter().map(|r| r.distance).sum::<f64>() / rows.len() as f64;
+    let written = match &args.common.out {
+        Some(dir) => {
+            let out = OutDir::new(dir, false);
+            Some(out.write("bmus.csv", csv_text(&rows).as_bytes())?)
+        }
+        None => None,
+    };
+    if args.common.json {
+        print_json(&serde_json::json!({
+            "samples": rows.len(),
+            "units": som.units(),
+            "mean_distance": mean,
+            "file": written,
+            "bmus": rows,
+        }));
+    } else if let Some(path) = written {
+        progress.note(format!(
+            "mapped {} samples (mean distance {mean:.5}); wrote {}",
+            rows.len(),
+            path.display()
+        ));
+    } else {
+        print!("{}", csv_text(&rows));
+    }
+    Ok(())
+}

@@ -1,0 +1,10 @@
+//! One module per subcommand: its flags, its validated plan, and its run.
+
+pub mod assign;
+pub mod classify;
+pub mod colors;
+pub mod digits;
+pub mod enumerate;
+pub mod map;
+pub mod reproduce;
+pub mod train;

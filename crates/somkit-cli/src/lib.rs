@@ -1,0 +1,63 @@
+//! # somkit-cli — the `somkit` command line
+//!
+//! Train, inspect and use self-organizing maps, assign robots to targets, and reproduce
+//! every experiment of the course report the toolkit grew from, with one command each:
+//!
+//! | command | what it does |
+//! |---|---|
+//! | `train` | trains a map on a CSV/NPY/IDX file; writes the model, `metrics.json` and pictures |
+//! | `map` | best-matching unit and distance of every sample under a saved model |
+//! | `classify` | labels samples with a labelled model; accuracy when the truth is known |
+//! | `colors` | the report's colour experiments (greys, 16 colours, learning rates) |
+//! | `digits` | the report's MNIST experiment (feature map, loss curves, accuracy) |
+//! | `assign` | solves a robot task assignment by SOM, exactly or at random |
+//! | `enumerate` | the distribution of every arrangement of an instance |
+//! | `reproduce` | everything above, with `REPORT.md` setting the report's numbers beside ours |
+//!
+//! Every subcommand turns its flags into one validated plan before any work starts, writes
+//! each file atomically (a temporary file in the same folder, then renamed), prints a table
+//! or, with `--json`, one JSON object on standard output, and reports errors as one line
+//! with their causes.
+#![deny(missing_docs)]
+
+pub mod args;
+pub mod cli;
+pub mod commands;
+pub mod datasets;
+pub mod output;
+pub mod pictures;
+pub mod progress;
+pub mod report;
+pub mod table;
+pub mod training;
+
+use std::ffi::OsString;
+use std::process::ExitCode;
+
+use clap::Parser;
+
+/// Parses `args` (the program name first), runs the subcommand and returns the process
+/// exit code: 0 on success, 1 on a run error (printed as one line with its causes), 2 on a
+/// command-line error (printed by the parser with the usage).
+pub fn main_with_args<I, T>(args: I) -> ExitCode
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match cli::Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = e.exit_code();
+            // Help and version requests print to stdout and succeed.
+            let _ = e.print();
+            return ExitCode::from(code.clamp(0, 255) as u8);
+        }
+    };
+    match cli.command.run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("somkit: error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
