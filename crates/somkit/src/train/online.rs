@@ -11,6 +11,7 @@ use rayon::prelude::*;
 use super::{Order, TimeUnit, Trainer, MIN_SIGMA};
 use crate::bmu::best_unit;
 use crate::data::Samples;
+use crate::distance::VectorDistance;
 use crate::grid::{Grid, Topology};
 use crate::kernels;
 use crate::neighbourhood::Kernel;
@@ -20,6 +21,8 @@ use crate::som::Som;
 /// Units × dimension per update above which the update runs in parallel (below it,
 /// waking a second thread costs more than it saves).
 const PARALLEL_UPDATE_WORK: usize = 1 << 20;
+/// From this dimension up, the update and the next search share one pass.
+const FUSED_MIN_DIM: usize = 32;
 /// Progress is reported every this many samples.
 const PROGRESS_EVERY: usize = 1024;
 
@@ -78,6 +81,14 @@ pub(super) fn present(
     let separable = grid.topology() == Topology::Rectangular
         && config.neighbourhood.kernel() == Kernel::Gaussian;
     let (mut axis_rows, mut axis_cols) = (vec![0f32; grid.rows()], vec![0f32; grid.cols()]);
+    let Some(&first) = order.first() else {
+        return (lr, sigma);
+    };
+    // Large vectors: each step's update and the next step's search share one pass over the
+    // codebook (the next winner is searched among the weights just updated, exactly as two
+    // passes would), halving the memory traffic.
+    let fuse = dim >= FUSED_MIN_DIM;
+    let mut winner = best_unit(data.row(first), som.codebook_ref(), metric, missing[first]).0;
     for (step, &i) in order.iter().enumerate() {
         let (t, total) = time(step);
         lr = config.learning_rate.value(t, total);
@@ -87,9 +98,7 @@ pub(super) fn present(
             table_sigma = sigma;
         }
         let x = data.row(i);
-        let (winner, _) = best_unit(x, som.codebook_ref(), metric, missing[i]);
         let radius = config.neighbourhood.support_radius(sigma).min(diameter);
-        let codebook = som.codebook_mut();
         // Collect the support's weights first; visiting the grid costs no D.
         touched.clear();
         let neighbourhood = &config.neighbourhood;
@@ -117,27 +126,22 @@ pub(super) fn present(
                 }
             });
         }
-        let alpha = lr as f32;
-        if touched.len() * dim >= PARALLEL_UPDATE_WORK {
-            let weights = &weights;
-            codebook
-                .par_chunks_mut(dim)
-                .enumerate()
-                .with_min_len((PARALLEL_UPDATE_WORK / 4 / dim).max(1))
-                .for_each(|(k, w)| {
-                    let h = weights[k];
-                    if h != 0.0 {
-                        pull(w, x, alpha * h, missing[i]);
-                    }
-                });
-        } else {
-            for &k in &touched {
-                pull(
-                    &mut codebook[k * dim..(k + 1) * dim],
-                    x,
-                    alpha * weights[k],
-                    missing[i],
-                );
+        let step_update = Update {
+            x,
+            alpha: lr as f32,
+            weights: &weights,
+            missing: missing[i],
+        };
+        let next = order.get(step + 1).map(|&j| (data.row(j), missing[j]));
+        match next {
+            Some((y, y_missing)) if fuse => {
+                winner = update_and_search(som, &step_update, y, y_missing, metric);
+            }
+            _ => {
+                update(som, &step_update, &touched);
+                if let Some((y, y_missing)) = next {
+                    winner = best_unit(y, som.codebook_ref(), metric, y_missing).0;
+                }
             }
         }
         for &k in &touched {
@@ -148,6 +152,95 @@ pub(super) fn present(
         }
     }
     (lr, sigma)
+}
+
+/// One step's pull: every unit k moves by `alpha · weights[k]` towards `x`.
+struct Update<'a> {
+    x: &'a [f32],
+    alpha: f32,
+    weights: &'a [f32],
+    missing: bool,
+}
+
+/// Applies the pull to the `touched` units (in parallel when the work is large).
+fn update(som: &mut Som, u: &Update, touched: &[usize]) {
+    let dim = som.dim();
+    let codebook = som.codebook_mut();
+    if touched.len() * dim >= PARALLEL_UPDATE_WORK {
+        codebook
+            .par_chunks_mut(dim)
+            .enumerate()
+            .with_min_len((PARALLEL_UPDATE_WORK / 4 / dim).max(1))
+            .for_each(|(k, w)| {
+                let h = u.weights[k];
+                if h != 0.0 {
+                    pull(w, u.x, u.alpha * h, u.missing);
+                }
+            });
+    } else {
+        for &k in touched {
+            pull(
+                &mut codebook[k * dim..(k + 1) * dim],
+                u.x,
+                u.alpha * u.weights[k],
+                u.missing,
+            );
+        }
+    }
+}
+
+/// Applies the pull and, in the same pass, finds the unit nearest to the next sample `y`
+/// among the updated weights. Ties go to the lowest index; chunks are one per thread and
+/// every score is computed as in [`best_unit`], so the answer does not depend on the
+/// thread count.
+fn update_and_search(
+    som: &mut Som,
+    u: &Update,
+    y: &[f32],
+    y_missing: bool,
+    metric: VectorDistance,
+) -> usize {
+    let dim = som.dim();
+    let units = som.units();
+    let scan = |first: usize, chunk: &mut [f32]| {
+        let mut best = (first, f32::INFINITY);
+        for (k, w) in chunk.chunks_exact_mut(dim).enumerate() {
+            let h = u.weights[first + k];
+            if h != 0.0 {
+                pull(w, u.x, u.alpha * h, u.missing);
+            }
+            let s = if y_missing {
+                metric.score_with_missing(y, w)
+            } else {
+                metric.score(y, w)
+            };
+            if s < best.1 {
+                best = (first + k, s);
+            }
+        }
+        best
+    };
+    let codebook = som.codebook_mut();
+    if units * dim < PARALLEL_UPDATE_WORK {
+        return scan(0, codebook).0;
+    }
+    let threads = rayon::current_num_threads().max(1);
+    let chunk_units = units.div_ceil(threads).max(64);
+    codebook
+        .par_chunks_mut(chunk_units * dim)
+        .enumerate()
+        .map(|(c, chunk)| scan(c * chunk_units, chunk))
+        .reduce(
+            || (usize::MAX, f32::INFINITY),
+            |a, b| {
+                if b.1 < a.1 || (b.1 == a.1 && b.0 < a.0) {
+                    b
+                } else {
+                    a
+                }
+            },
+        )
+        .0
 }
 
 /// The gaussian's factors along each axis for a winner: g(Δ) = exp(−Δ²/(2σ²)), with
