@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Side-by-side SOM training: somkit against MiniSom 2.3.6 and somoclu 1.7.6.
 
-Every implementation trains on the same data from the same initial codebook; the trained
+Every implementation trains on the same data from the same initial codebook (and online,
+in the same order of presentation as MiniSom's `train(random_order=True)`); the trained
 codebooks are then scored by one common numpy implementation of the quantization error
 (mean distance to the best-matching unit) and the topographic error (share of samples
 whose two best units are not 8-neighbours). Each run happens in its own process so that
@@ -124,13 +125,32 @@ def run_worker(spec, env=None):
     return json.loads(res.stdout.strip().splitlines()[-1])
 
 
+def minisom_order(n, presentations, rows, cols, dim, seed=0):
+    """The sample sequence MiniSom's `train(random_order=True)` presents with
+    `random_seed=seed`: its generator first draws the random initial weights, then shuffles
+    `arange(presentations) % n`."""
+    import numpy as np
+    rs = np.random.RandomState(seed)
+    rs.rand(rows, cols, dim)
+    order = np.arange(presentations) % n
+    rs.shuffle(order)
+    return order.astype(np.uint32)
+
+
 def run_somkit(spec, runner):
     args = [runner, spec["data"], str(spec["n"]), str(spec["dim"]), spec["init"],
             str(spec["rows"]), str(spec["cols"]), spec["mode"], str(spec["epochs"]),
             str(spec["sigma0"]), str(spec["lr0"]), spec["out"]]
     if "cutoff" in spec:
         args.append(str(spec["cutoff"]))
-    res = subprocess.run(args, capture_output=True, text=True)
+    env = dict(os.environ)
+    if spec["mode"] == "online":
+        # Present the very sequence MiniSom presents, so that results compare one to one.
+        order = minisom_order(spec["n"], spec["epochs"] * spec["n"], spec["rows"], spec["cols"], spec["dim"])
+        path = spec["out"] + ".order"
+        order.tofile(path)
+        env["SOMKIT_ORDER"] = path
+    res = subprocess.run(args, capture_output=True, text=True, env=env)
     if res.returncode != 0:
         raise SystemExit(f"somkit failed:\n{res.stderr}")
     return json.loads(res.stdout.strip().splitlines()[-1])

@@ -5,7 +5,9 @@
 //! ```sh
 //! compare_runner DATA N DIM INIT ROWS COLS MODE EPOCHS SIGMA0 LR0 OUT [CUTOFF]
 //! ```
-//! CUTOFF, when given, truncates the gaussian at CUTOFF·σ.
+//! CUTOFF, when given, truncates the gaussian at CUTOFF·σ. With `SOMKIT_ORDER=FILE`
+//! (little-endian u32 sample indices) online training presents exactly that sequence, one
+//! schedule step each — the way MiniSom's `train` does.
 //! MODE is `online` (MiniSom's `train` schedule: α and σ decay as a/(1 + t/(T/2)) over
 //! T = epochs × N iterations, gaussian neighbourhood) or `batch` (Kohonen batch map, σ
 //! linear from SIGMA0 to 1 over the epochs). The trained codebook is written to OUT; one
@@ -54,7 +56,13 @@ fn main() {
     let mut som = Som::new(grid, dim, read_f32(&a[3])).unwrap();
     let config = match a[6].as_str() {
         "online" => {
-            let half = (epochs * n) as f64 / 2.0;
+            let presentations = match std::env::var("SOMKIT_ORDER") {
+                Ok(path) => std::fs::metadata(&path)
+                    .map(|m| m.len() as usize / 4)
+                    .unwrap(),
+                Err(_) => epochs * n,
+            };
+            let half = presentations as f64 / 2.0;
             TrainConfig::online(epochs)
                 .learning_rate(Schedule::inverse(lr0, half))
                 .radius(Schedule::inverse(sigma0, half))
@@ -67,8 +75,20 @@ fn main() {
         neighbourhood = neighbourhood.with_cutoff(c.parse().unwrap()).unwrap();
     }
     let trainer = config.neighbourhood(neighbourhood).check(&grid).unwrap();
+    let order: Option<Vec<usize>> = std::env::var("SOMKIT_ORDER").ok().map(|path| {
+        std::fs::read(&path)
+            .unwrap_or_else(|e| panic!("{path}: {e}"))
+            .chunks_exact(4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+            .collect()
+    });
     let start = Instant::now();
-    trainer.train(&mut som, &data, &mut ()).unwrap();
+    match &order {
+        Some(order) => trainer
+            .train_presentations(&mut som, &data, order, &mut ())
+            .unwrap(),
+        None => trainer.train(&mut som, &data, &mut ()).unwrap(),
+    };
     let seconds = start.elapsed().as_secs_f64();
     let bytes: Vec<u8> = som
         .codebook()
