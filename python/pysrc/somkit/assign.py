@@ -1,0 +1,241 @@
+"""Multi-robot task assignment on numpy arrays.
+
+K robots and M targets in the plane, given as ``K × 2`` and ``M × 2`` arrays of (x, y).
+Each robot takes one target and every target needs at least one robot (or ``demands[j]``
+robots); the cost is the total straight-line distance.
+
+* :func:`exact` — the optimum (a linear assignment problem, O(K³)).
+* :func:`som` — the K-neuron self-organizing map of Zhu & Yang (2006), with the robots'
+  trajectories; always feasible, and it says when a completion step was needed.
+* :func:`random` — a uniformly random arrangement and the expected cost of one.
+* :func:`enumerate` — every arrangement: exact count M!·S(K, M), min, max, mean, standard
+  deviation, a histogram and the exact rank of given assignments.
+"""
+
+from __future__ import annotations
+
+import builtins
+from dataclasses import dataclass
+from typing import Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _native
+
+__all__ = [
+    "Completion",
+    "Enumeration",
+    "Histogram",
+    "Rank",
+    "RandomResult",
+    "Solution",
+    "SomResult",
+    "arrangement_count",
+    "enumerate",
+    "exact",
+    "random",
+    "som",
+]
+
+
+@dataclass(frozen=True)
+class Solution:
+    """An assignment and its cost."""
+
+    #: Target index of each robot (int64, length K).
+    assignment: np.ndarray
+    #: Total straight-line distance.
+    cost: float
+
+
+@dataclass(frozen=True)
+class Completion:
+    """What the deterministic completion did to make a SOM run feasible."""
+
+    #: Robots that had to be sent to a target after the dynamics stopped.
+    robots_moved: int
+    #: Length added to the trajectories.
+    extra_length: float
+
+
+@dataclass(frozen=True)
+class SomResult:
+    """The outcome of the K-neuron SOM: always a feasible assignment."""
+
+    #: Target index of each robot (int64, length K).
+    assignment: np.ndarray
+    #: Straight-line cost of the assignment (start to target per robot).
+    cost: float
+    #: Total length of the trajectories.
+    travelled: float
+    #: Per robot, an ``n × 2`` array: its start, its position after every epoch, its target.
+    trajectories: list
+    #: Epochs run.
+    epochs: int
+    #: Whether the run stopped because no weight moved more than ε.
+    converged: bool
+    #: Whether sending each robot to its nearest target at the end would have been feasible.
+    nearest_feasible: bool
+    #: ``None`` when the dynamics alone ended feasible, else what the completion did.
+    completion: Optional[Completion]
+
+    @property
+    def feasible_by_dynamics(self) -> bool:
+        """Whether the dynamics alone reached a feasible state."""
+        return self.completion is None
+
+
+@dataclass(frozen=True)
+class RandomResult:
+    """A uniformly random arrangement."""
+
+    #: Target index of each robot (int64, length K).
+    assignment: np.ndarray
+    #: Its cost.
+    cost: float
+    #: Expected cost of a uniformly random arrangement, (1/M)·Σᵢ Σⱼ d(i, j).
+    expected_cost: float
+
+
+@dataclass(frozen=True)
+class Histogram:
+    """Equal-width histogram of all arrangements' costs."""
+
+    lo: float
+    hi: float
+    #: Count per bin (uint64).
+    counts: np.ndarray
+    #: The bins + 1 edges.
+    edges: np.ndarray
+    #: Arrangements cheaper than ``lo`` / dearer than ``hi``.
+    underflow: int
+    overflow: int
+
+
+@dataclass(frozen=True)
+class Rank:
+    """Where one assignment stands among all arrangements."""
+
+    assignment: np.ndarray
+    cost: float
+    #: Arrangements strictly cheaper.
+    cheaper: int
+    #: Arrangements of the same cost, itself included.
+    equal: int
+    #: All arrangements.
+    count: int
+    #: 100 · cheaper / count.
+    percentile: float
+
+
+@dataclass(frozen=True)
+class Enumeration:
+    """Statistics over every arrangement."""
+
+    #: Number of arrangements, M!·S(K, M) (an exact Python int).
+    count: int
+    min: float
+    max: float
+    mean: float
+    #: Population variance.
+    variance: float
+    std_dev: float
+    #: First cheapest / dearest arrangement in enumeration order.
+    argmin: np.ndarray
+    argmax: np.ndarray
+    histogram: Histogram
+    #: One rank per query, in order.
+    ranks: list
+    #: Distances are rounded to multiples of this before exact integer summation.
+    resolution: float
+
+
+def exact(robots, targets, demands: Optional[Sequence[int]] = None) -> Solution:
+    """The cheapest assignment (every target j gets at least ``demands[j]`` robots, 1 by
+    default). Needs K ≥ M."""
+    d = _native.assign_exact(robots, targets, _demands(demands))
+    return Solution(assignment=d["assignment"], cost=d["cost"])
+
+
+def som(
+    robots,
+    targets,
+    demands: Optional[Sequence[int]] = None,
+    *,
+    preset: Optional[str] = None,
+    beta: Optional[float] = None,
+    alpha: Optional[float] = None,
+    g0: Optional[float] = None,
+    radius: Optional[float] = None,
+    eta: Optional[float] = None,
+    epsilon: Optional[float] = None,
+    converge: bool = True,
+    max_epochs: Optional[int] = None,
+    scaling: Optional[str] = None,
+    seed: int = 0,
+    record_trajectories: bool = True,
+) -> SomResult:
+    """The K-neuron SOM of Zhu & Yang (Int. J. Robotics and Automation 21(2), 2006).
+
+    Parameters left at ``None`` take the library's defaults (from the paper's ranges):
+    ``beta`` learning rate (0.05), ``alpha`` decay of the width G(t) = (1 − α)^t·G0
+    (0.05), ``g0`` (10), ``radius`` neighbourhood cut-off (0.1), ``eta`` snapping factor
+    (0.1), ``epsilon`` convergence threshold (1e-6), ``max_epochs`` (1000; with
+    ``converge=False`` exactly that many epochs run), ``scaling`` "unit_box" (default: distances in
+    units of the larger side of the bounding box) or "raw". ``preset="report"`` starts
+    from the course report's setting instead. ``seed`` fixes the presentation order.
+    """
+    d = _native.assign_som(robots, targets, _demands(demands), preset=preset, beta=beta,
+                           alpha=alpha, g0=g0, radius=radius, eta=eta, epsilon=epsilon,
+                           converge=converge, max_epochs=max_epochs, scaling=scaling,
+                           seed=seed, record_trajectories=record_trajectories)
+    c = d["completion"]
+    return SomResult(
+        assignment=d["assignment"],
+        cost=d["cost"],
+        travelled=d["travelled"],
+        trajectories=d["trajectories"],
+        epochs=d["epochs"],
+        converged=d["converged"],
+        nearest_feasible=d["nearest_feasible"],
+        completion=None if c is None else Completion(**c),
+    )
+
+
+def random(robots, targets, seed: int = 0) -> RandomResult:
+    """A uniformly random arrangement (seeded) and the expected random cost."""
+    d = _native.assign_random(robots, targets, seed)
+    return RandomResult(**d)
+
+
+def enumerate(
+    robots,
+    targets,
+    *,
+    bins: int = 100,
+    range: Optional[Tuple[float, float]] = None,
+    queries: Sequence[Sequence[int]] = (),
+    limit: Optional[int] = None,
+) -> Enumeration:
+    """Every arrangement, streamed: exact count, min, max, mean, variance, a histogram over
+    ``range`` (default: the exact min to max) and the rank of each assignment in
+    ``queries``. Refuses before starting when there are more than ``limit`` arrangements
+    (default 10⁹, about five seconds on two cores)."""
+    qs = [[int(t) for t in q] for q in queries]
+    d = _native.assign_enumerate(robots, targets, bins=bins, range=range, queries=qs,
+                                 limit=limit)
+    h = d.pop("histogram")
+    ranks = [Rank(**r) for r in d.pop("ranks")]
+    return Enumeration(histogram=Histogram(**h), ranks=ranks, **d)
+
+
+def arrangement_count(robots: int, targets: int) -> Optional[int]:
+    """M!·S(K, M): the number of arrangements of K robots on M targets (every target at
+    least one robot), or ``None`` when it does not fit in 128 bits."""
+    return _native.arrangement_count(robots, targets)
+
+
+def _demands(demands):
+    if demands is None:
+        return None
+    return [builtins.int(n) for n in demands]
