@@ -326,16 +326,16 @@ pub(crate) fn best_unit(
         .par_chunks(chunk_units * dim)
         .enumerate()
         .map(|(c, chunk)| scan_range(c * chunk_units, chunk))
-        .reduce(
-            || (usize::MAX, f32::INFINITY),
-            |a, b| {
-                if b.1 < a.1 || (b.1 == a.1 && b.0 < a.0) {
-                    b
-                } else {
-                    a
-                }
-            },
-        )
+        .reduce(|| (usize::MAX, f32::INFINITY), better)
+}
+
+/// The better of two (unit, score) candidates: the lower score, then the lower index.
+pub(crate) fn better(a: (usize, f32), b: (usize, f32)) -> (usize, f32) {
+    if b.1 < a.1 || (b.1 == a.1 && b.0 < a.0) {
+        b
+    } else {
+        a
+    }
 }
 
 #[cfg(test)]

@@ -6,6 +6,58 @@
 
 use gemm::Parallelism;
 
+/// C (`m × n`, row stride `ldc`) ← A·B, where element (i, p) of A is at
+/// `a[i·a_rs + p·a_cs]` and element (p, j) of B at `b[p·b_rs + j·b_cs]`. Checks that every
+/// index stays inside the slices.
+#[allow(clippy::too_many_arguments)]
+fn product(
+    (m, n, k): (usize, usize, usize),
+    a: &[f32],
+    (a_rs, a_cs): (usize, usize),
+    b: &[f32],
+    (b_rs, b_cs): (usize, usize),
+    c: &mut [f32],
+    ldc: usize,
+) {
+    if m == 0 || n == 0 {
+        return;
+    }
+    assert!(n <= ldc && c.len() > (m - 1) * ldc + n - 1);
+    if k == 0 {
+        for row in c.chunks_mut(ldc).take(m) {
+            row[..n].fill(0.0);
+        }
+        return;
+    }
+    assert!(a.len() > (m - 1) * a_rs + (k - 1) * a_cs);
+    assert!(b.len() > (k - 1) * b_rs + (n - 1) * b_cs);
+    // SAFETY: the asserts above keep every index the product touches inside the slices;
+    // `c` is borrowed mutably, so nothing else aliases it.
+    unsafe {
+        gemm::gemm(
+            m,
+            n,
+            k,
+            c.as_mut_ptr(),
+            1,
+            ldc as isize,
+            false,
+            a.as_ptr(),
+            a_cs as isize,
+            a_rs as isize,
+            b.as_ptr(),
+            b_cs as isize,
+            b_rs as isize,
+            0.0,
+            1.0,
+            false,
+            false,
+            false,
+            Parallelism::None,
+        );
+    }
+}
+
 /// C ← A·Bᵀ, with A `m × k` (row stride `lda`), B `n × k` (row stride `ldb`) and C `m × n`
 /// (row stride `ldc`), all row-major.
 #[allow(clippy::too_many_arguments)]
@@ -20,44 +72,8 @@ pub(crate) fn a_bt(
     c: &mut [f32],
     ldc: usize,
 ) {
-    if m == 0 || n == 0 {
-        return;
-    }
-    assert!(k <= lda && k <= ldb && n <= ldc);
-    assert!(a.len() >= (m - 1) * lda + k);
-    assert!(b.len() >= (n - 1) * ldb + k);
-    assert!(c.len() >= (m - 1) * ldc + n);
-    if k == 0 {
-        for row in c.chunks_mut(ldc).take(m) {
-            row[..n].fill(0.0);
-        }
-        return;
-    }
-    // SAFETY: the asserts above keep every index the product touches inside the slices;
-    // `c` is borrowed mutably, so nothing else aliases it.
-    unsafe {
-        gemm::gemm(
-            m,
-            n,
-            k,
-            c.as_mut_ptr(),
-            1,
-            ldc as isize,
-            false,
-            a.as_ptr(),
-            1,
-            lda as isize,
-            b.as_ptr(),
-            ldb as isize,
-            1,
-            0.0,
-            1.0,
-            false,
-            false,
-            false,
-            Parallelism::None,
-        );
-    }
+    assert!(k <= lda && k <= ldb);
+    product((m, n, k), a, (lda, 1), b, (1, ldb), c, ldc);
 }
 
 /// C ← A·B, with A `m × k` (row stride `lda`), B `k × n` (row stride `ldb`) and C `m × n`
@@ -74,43 +90,8 @@ pub(crate) fn a_b(
     c: &mut [f32],
     ldc: usize,
 ) {
-    if m == 0 || n == 0 {
-        return;
-    }
-    assert!(k <= lda && n <= ldb && n <= ldc);
-    assert!(a.len() >= (m - 1) * lda + k);
-    assert!(k == 0 || b.len() >= (k - 1) * ldb + n);
-    assert!(c.len() >= (m - 1) * ldc + n);
-    if k == 0 {
-        for row in c.chunks_mut(ldc).take(m) {
-            row[..n].fill(0.0);
-        }
-        return;
-    }
-    // SAFETY: as in `a_bt`.
-    unsafe {
-        gemm::gemm(
-            m,
-            n,
-            k,
-            c.as_mut_ptr(),
-            1,
-            ldc as isize,
-            false,
-            a.as_ptr(),
-            1,
-            lda as isize,
-            b.as_ptr(),
-            1,
-            ldb as isize,
-            0.0,
-            1.0,
-            false,
-            false,
-            false,
-            Parallelism::None,
-        );
-    }
+    assert!(k <= lda && n <= ldb);
+    product((m, n, k), a, (lda, 1), b, (ldb, 1), c, ldc);
 }
 
 /// C ← Aᵀ·B, with A `k × m` (row stride `lda`), B `k × n` (row stride `ldb`) and C `m × n`
@@ -127,43 +108,8 @@ pub(crate) fn at_b(
     c: &mut [f32],
     ldc: usize,
 ) {
-    if m == 0 || n == 0 {
-        return;
-    }
-    assert!(m <= lda && n <= ldb && n <= ldc);
-    assert!(k == 0 || a.len() >= (k - 1) * lda + m);
-    assert!(k == 0 || b.len() >= (k - 1) * ldb + n);
-    assert!(c.len() >= (m - 1) * ldc + n);
-    if k == 0 {
-        for row in c.chunks_mut(ldc).take(m) {
-            row[..n].fill(0.0);
-        }
-        return;
-    }
-    // SAFETY: as in `a_bt`; A is read through its transpose (row stride 1, column stride lda).
-    unsafe {
-        gemm::gemm(
-            m,
-            n,
-            k,
-            c.as_mut_ptr(),
-            1,
-            ldc as isize,
-            false,
-            a.as_ptr(),
-            lda as isize,
-            1,
-            b.as_ptr(),
-            1,
-            ldb as isize,
-            0.0,
-            1.0,
-            false,
-            false,
-            false,
-            Parallelism::None,
-        );
-    }
+    assert!(m <= lda && n <= ldb);
+    product((m, n, k), a, (1, lda), b, (ldb, 1), c, ldc);
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@ use rand::seq::SliceRandom;
 use rayon::prelude::*;
 
 use super::{Order, TimeUnit, Trainer, MIN_SIGMA};
-use crate::bmu::best_unit;
+use crate::bmu::{best_unit, better};
 use crate::data::Samples;
 use crate::distance::VectorDistance;
 use crate::grid::{Grid, Topology};
@@ -230,16 +230,7 @@ fn update_and_search(
         .par_chunks_mut(chunk_units * dim)
         .enumerate()
         .map(|(c, chunk)| scan(c * chunk_units, chunk))
-        .reduce(
-            || (usize::MAX, f32::INFINITY),
-            |a, b| {
-                if b.1 < a.1 || (b.1 == a.1 && b.0 < a.0) {
-                    b
-                } else {
-                    a
-                }
-            },
-        )
+        .reduce(|| (usize::MAX, f32::INFINITY), better)
         .0
 }
 
