@@ -9,7 +9,7 @@ use somkit_assign::som::KNeuronParams;
 use somkit_assign::Instance;
 use somkit_io::csv::{CsvOptions, Header};
 use somkit_io::idx::IdxOptions;
-use somkit_io::{Dataset, Format, LoadOptions};
+use somkit_io::{Dataset, Format, LoadErrorKind, LoadOptions};
 
 /// Flags every subcommand takes.
 #[derive(Args, Debug, Clone, Default)]
@@ -157,13 +157,25 @@ impl InputArgs {
 impl InputSpec {
     /// Loads the data (and labels) and checks the values.
     pub fn load(&self) -> Result<Dataset> {
-        let data = match &self.label_file {
+        let loaded = match &self.label_file {
             Some(labels) => {
                 somkit_io::idx::load_labelled(&self.path, labels, self.options.idx_options())
             }
             None => somkit_io::load(&self.path, &self.options),
-        }
-        .with_context(|| format!("cannot load {}", self.path.display()))?;
+        };
+        let data = match loaded {
+            Ok(d) => d,
+            Err(e) => {
+                let text_column =
+                    matches!(e.kind(), LoadErrorKind::NotANumber { .. }) && !self.wants_labels;
+                let hint = if text_column {
+                    " (a text column? name it with --labels COL)"
+                } else {
+                    ""
+                };
+                return Err(anyhow::Error::new(e).context(format!("cannot load the data{hint}")));
+            }
+        };
         let samples = if self.allow_missing {
             somkit::Samples::with_missing(data.values(), data.dim())
         } else {

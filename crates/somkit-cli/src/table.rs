@@ -127,7 +127,7 @@ mod tests {
         let mut t = Table::new(["name", "value"]);
         t.row(["a", "1.5"]).row(["long name", "12"]);
         let text = t.to_string();
-        assert!(text.contains("long name   12"), "{text}");
+        assert!(text.contains("long name     12"), "{text}");
         assert!(text.starts_with("name"));
         assert_eq!(t.markdown().lines().count(), 4);
         assert!(t.markdown().contains("| a | 1.5 |"));

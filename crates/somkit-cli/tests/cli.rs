@@ -1,1 +1,13 @@
-mod placeholder {}
+//! Command-line tests of the `somkit` binary: one test binary, one module per subcommand.
+
+mod common;
+
+mod assign;
+mod classify;
+mod colors;
+mod digits;
+mod enumerate;
+mod help;
+mod map;
+mod reproduce;
+mod train;

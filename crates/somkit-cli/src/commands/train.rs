@@ -419,6 +419,16 @@ pub fn run(args: TrainArgs) -> Result<()> {
     } else {
         Samples::new(data.values(), data.dim())?
     };
+    let image = plan.image.or((data.dim() == 784).then_some((28, 28)));
+    if let Some((h, w)) = image {
+        if h * w != data.dim() {
+            bail!(
+                "--image {h}x{w} has {} pixels, but the data has dimension {}",
+                h * w,
+                data.dim()
+            );
+        }
+    }
     let trainer = plan.trainer(samples.len())?;
     let mut som = Som::initialised(plan.grid, &samples, &plan.init, args.common.seed)
         .context("cannot initialise the map")?
