@@ -51,6 +51,18 @@ pub fn class_labels(som: &Som) -> Vec<UnitLabel> {
         .collect()
 }
 
+/// A picture size that follows the grid's aspect ratio: 800 pixels wide, room for the title.
+pub fn map_size(som: &Som) -> (u32, u32) {
+    let g = som.grid();
+    let (rows, cols) = (g.rows() as f64, g.cols() as f64);
+    let row_height = match g.topology() {
+        somkit::Topology::Hexagonal => 0.75f64.sqrt(),
+        somkit::Topology::Rectangular => 1.0,
+    };
+    let aspect = (rows * row_height + 0.5) / (cols + 0.5);
+    (800, (760.0 * aspect + 90.0).clamp(240.0, 1600.0) as u32)
+}
+
 /// Draws a map of colours with labels.
 pub fn colour_map(
     out: &OutDir,
@@ -62,6 +74,8 @@ pub fn colour_map(
     let colours = unit_colours(som);
     let options = MapOptions {
         title: title.into(),
+        size: map_size(som),
+        outline: som.units() <= 400,
         ..MapOptions::default()
     };
     out.picture(stem, |p| {
@@ -125,7 +139,7 @@ pub fn mosaic(
     image: (usize, usize),
     title: &str,
 ) -> Result<String> {
-    let side = (som.grid().cols().max(som.grid().rows()) as u32 * 40).clamp(400, 1400);
+    let side = (som.grid().cols().max(som.grid().rows()) as u32 * 64).clamp(520, 1400);
     let options = MosaicOptions {
         title: title.into(),
         size: (side, side + 40),

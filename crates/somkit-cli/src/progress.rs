@@ -48,13 +48,14 @@ impl Progress {
     pub fn bar(&self, total: u64, what: &str) -> Bar {
         let pb = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
         pb.set_style(
-            ProgressStyle::with_template("{msg:>24} [{bar:32}] {pos}/{len} {elapsed}/{eta}")
+            ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed} (eta {eta})")
                 .expect("valid template")
                 .progress_chars("=> "),
         );
         pb.set_message(what.to_string());
         Bar {
             pb,
+            what: what.to_string(),
             enabled: self.bars,
             shown: false,
             start: Instant::now(),
@@ -66,6 +67,7 @@ impl Progress {
 #[derive(Debug)]
 pub struct Bar {
     pb: ProgressBar,
+    what: String,
     enabled: bool,
     shown: bool,
     start: Instant,
@@ -99,6 +101,12 @@ impl Bar {
     /// Sets the text beside the bar.
     pub fn message(&mut self, text: impl Into<String>) {
         self.pb.set_message(text.into());
+    }
+
+    /// Shows the epoch beside the task's name.
+    pub fn epoch(&mut self, epoch: usize, epochs: usize) {
+        self.pb
+            .set_message(format!("{}, epoch {epoch}/{epochs}", self.what));
     }
 
     /// Removes the bar.
@@ -137,8 +145,7 @@ impl Observer for TrainProgress<'_> {
     }
 
     fn on_epoch(&mut self, report: &EpochReport) -> ControlFlow<()> {
-        self.bar
-            .message(format!("epoch {}/{}", report.epoch, report.epochs));
+        self.bar.epoch(report.epoch, report.epochs);
         ControlFlow::Continue(())
     }
 }

@@ -72,11 +72,7 @@ impl fmt::Display for Table {
                 *w = (*w).max(width(c));
             }
         }
-        let numeric = |s: &str| {
-            !s.is_empty()
-                && s.trim_start_matches(['-', '+'])
-                    .starts_with(|c: char| c.is_ascii_digit())
-        };
+        let numeric = |s: &str| s.trim_end_matches(" %").parse::<f64>().is_ok();
         let line = |f: &mut fmt::Formatter<'_>, cells: &[String]| -> fmt::Result {
             let mut parts = Vec::with_capacity(cells.len());
             for (c, &w) in cells.iter().zip(&widths) {

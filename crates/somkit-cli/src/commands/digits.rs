@@ -29,7 +29,8 @@ pub struct DigitsArgs {
     /// A reduced setting (fewer digits and epochs) that runs in a few seconds.
     #[arg(long)]
     pub quick: bool,
-    /// Epochs of each learning-rate run (default 30, 3 with --quick).
+    /// Epochs of each learning-rate run (default 100, as the report's "100 iterations";
+    /// 3 with --quick).
     #[arg(long, value_name = "E")]
     pub epochs: Option<usize>,
     /// Side of the map of the learning-rate runs.
@@ -65,7 +66,7 @@ pub struct DigitsPlan {
 impl DigitsPlan {
     /// The full or the quick setting.
     pub fn new(quick: bool, epochs: Option<usize>, side: usize, seed: u64) -> Result<Self> {
-        let epochs = epochs.unwrap_or(if quick { 3 } else { 30 });
+        let epochs = epochs.unwrap_or(if quick { 3 } else { 100 });
         anyhow::ensure!(epochs >= 1, "--epochs must be at least 1");
         anyhow::ensure!(side >= 2, "--side must be at least 2");
         Ok(DigitsPlan {

@@ -246,7 +246,7 @@ pub fn reproduce(
 
     let t = Instant::now();
     progress.note("Table 1.1: counting and enumerating arrangements");
-    let table_1_1 = count_table(plan)?;
+    let table_1_1 = count_table(plan, progress)?;
     timed("Table 1.1 (arrangements)", t);
 
     let t = Instant::now();
@@ -300,8 +300,12 @@ pub fn report_formula(k: usize, m: usize) -> u128 {
     v
 }
 
-fn count_table(plan: &ReproducePlan) -> Result<Vec<CountRow>> {
+fn count_table(plan: &ReproducePlan, progress: &Progress) -> Result<Vec<CountRow>> {
     let mut rows = Vec::new();
+    let mut bar = progress.bar(
+        (REPORT_TABLE_1_1.len() + plan.square_sizes.len()) as u64,
+        "arrangements",
+    );
     let sizes = REPORT_TABLE_1_1
         .iter()
         .map(|&(k, s, c, h)| (k, 2, Some(s), Some(c), Some(h)))
@@ -331,7 +335,9 @@ fn count_table(plan: &ReproducePlan) -> Result<Vec<CountRow>> {
             exact_seconds,
             optimum_agrees: (e.min - opt.cost).abs() <= 1e-9 * opt.cost.max(1.0),
         });
+        bar.inc(1);
     }
+    bar.finish();
     Ok(rows)
 }
 
@@ -734,7 +740,8 @@ fn mnist(md: &mut Markdown, d: &DigitsResult) {
         "Figures 4.5 and 4.6 — MNIST feature map and loss per learning-rate schedule",
     );
     md.para(&format!(
-        "The report trains on MNIST (60,000 digits; map size not stated) for 100 iterations. \
+        "The report trains on MNIST (60,000 digits; map size not stated) for 100 iterations, \
+         which we read as 100 epochs. \
          We train on the first {} of the bundled 10,000 digits (pixels scaled to [0, 1]) and \
          classify the {} held-out ones by the majority label of their best-matching unit. Each \
          online run: {} × {} map, random-sample start, {} epochs, σ from {} to 0.5. The loss is \
@@ -864,7 +871,7 @@ fn case3(md: &mut Markdown, c: &Case) {
     ])
     .row([
         "mean / SOM".to_string(),
-        "1.53".into(),
+        "1.53 (10.27/6.53 is in fact 1.57)".into(),
         num(e.mean / som.cost, 2),
     ]);
     md.table(&t);
@@ -1058,7 +1065,8 @@ fn comparisons(md: &mut Markdown, r: &ReproduceResult) {
          runs whose SOM dynamics alone left every robot on a distinct target (the others are \
          completed to a feasible assignment and the extra travel counted); 'nearest target \
          feasible' is what the report's code would have ended with by sending every robot to \
-         its nearest target.",
+         its nearest target. The report preset has no snapping (η = 0), so its robots end \
+         near, never exactly on, a target, and every one of its runs is completed.",
         r.plan.instances
     ));
     md.heading(3, "3 robots, 3 targets");
