@@ -19,6 +19,10 @@ Cases:
                somoclu's dense CPU kernel) plus a bare numpy f32 GEMM of the BMU shape.
   colours16    the report's 16 colours on a 50 x 50 map, 100 online epochs (1,600
                iterations), somkit with and without a cut-off of the gaussian at 3 sigma.
+  from Python  somkit's Python package (python/, installed into bench/.venv on each run):
+               the native API with the Rust runner's settings (the bindings' overhead) and
+               `somkit.MiniSom` on the MiniSom worker's code (the drop-in's speed-up);
+               `--skip-python` leaves these rows out.
 """
 
 import argparse
@@ -89,6 +93,38 @@ def worker(spec):
         som._weights = init.reshape(rows, cols, dim).astype(np.float64).copy()
         t = time.perf_counter()
         if kind == "minisom-online":
+            som.train(data, d["epochs"] * d["n"], random_order=True)
+        else:
+            som._learning_rate = 1.0
+            som.train_batch_offline(data, d["epochs"])
+        out = {"seconds": time.perf_counter() - t}
+        codebook = som.get_weights().reshape(rows * cols, dim)
+    elif kind.startswith("somkit-python"):
+        # somkit from Python (python/): the native API with the Rust runner's settings.
+        import somkit
+        som = somkit.Som(somkit.Grid(rows, cols), init)
+        if kind == "somkit-python-online":
+            order = minisom_order(d["n"], d["epochs"] * d["n"], rows, cols, dim)
+            half = len(order) / 2
+            t = time.perf_counter()
+            som.train_presentations(data, order, learning_rate=somkit.Schedule.inverse(d["lr0"], half),
+                                    radius=somkit.Schedule.inverse(d["sigma0"], half))
+        else:
+            t = time.perf_counter()
+            som.train(data, d["epochs"], mode="batch", radius=somkit.Schedule.linear(d["sigma0"], 1.0))
+        out = {"seconds": time.perf_counter() - t}
+        codebook = som.codebook
+    elif kind.startswith("somkit-minisom"):
+        # The MiniSom worker's code with `from somkit import MiniSom`.
+        from somkit import MiniSom
+        som = MiniSom(rows, cols, dim, sigma=d["sigma0"], learning_rate=d["lr0"],
+                      neighborhood_function="gaussian", topology="rectangular",
+                      activation_distance="euclidean", random_seed=0,
+                      decay_function="asymptotic_decay",
+                      sigma_decay_function="asymptotic_decay")
+        som._weights = init.reshape(rows, cols, dim).astype(np.float64).copy()
+        t = time.perf_counter()
+        if kind == "somkit-minisom-online":
             som.train(data, d["epochs"] * d["n"], random_order=True)
         else:
             som._learning_rate = 1.0
@@ -182,6 +218,12 @@ def build_runner():
     return os.path.join(target, "release", "examples", "compare_runner")
 
 
+def install_somkit_python():
+    """(Re)installs the Python package from python/ into this venv (a no-op rebuild when
+    nothing changed)."""
+    subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", os.path.join(ROOT, "python")])
+
+
 def colours16():
     import numpy as np
     path = os.path.join(ROOT, "data", "colors", "colors16.csv")
@@ -195,6 +237,8 @@ def main():
     p.add_argument("--quick", action="store_true", help="a small problem (smoke test)")
     p.add_argument("--skip-minisom-online", action="store_true",
                    help="skip MiniSom's online epoch (about 2.5 minutes)")
+    p.add_argument("--skip-python", action="store_true",
+                   help="skip the rows of somkit from Python (python/, built on first use)")
     args = p.parse_args()
     n, dim, side = (1000, 784, 20) if args.quick else (10_000, 784, 50)
     runner = build_runner()
@@ -237,6 +281,18 @@ def main():
     out = os.path.join(tmp, "minisom-batch.f32")
     record("mnist-shape", "MiniSom train_batch_offline", run_worker({**batch, "kind": "minisom-batch", "out": out}), out, data)
 
+    # somkit from Python: the native API (same settings as the Rust runner: the overhead of
+    # the bindings) and the MiniSom drop-in on the MiniSom worker's code.
+    if not args.skip_python:
+        install_somkit_python()
+        for kind, name, spec in (
+                ("somkit-python-online", "somkit from Python, online", base),
+                ("somkit-python-batch", "somkit from Python, batch", batch),
+                ("somkit-minisom-online", "somkit.MiniSom train (online)", base),
+                ("somkit-minisom-batch", "somkit.MiniSom train_batch_offline", batch)):
+            out = os.path.join(tmp, f"{kind}.f32")
+            record("mnist-shape", name, run_worker({**spec, "kind": kind, "out": out}), out, data)
+
     # The report's 16 colours, 100 online epochs on 50 x 50.
     colours = colours16()
     cpath = os.path.join(tmp, "colours.f32")
@@ -276,6 +332,10 @@ def main():
     ratio(("colours16", "somkit online (100 epochs)"), ("colours16", "MiniSom train (100 epochs)"))
     ratio(("colours16", "somkit online, cut-off 3σ (100 epochs)"), ("colours16", "MiniSom train (100 epochs)"))
     ratio(("colours16", "somkit online (100 epochs)"), ("colours16", "somoclu batch (100 epochs)"))
+    ratio(("mnist-shape", "somkit online"), ("mnist-shape", "somkit from Python, online"))
+    ratio(("mnist-shape", "somkit batch"), ("mnist-shape", "somkit from Python, batch"))
+    ratio(("mnist-shape", "somkit.MiniSom train (online)"), ("mnist-shape", "MiniSom train (online)"))
+    ratio(("mnist-shape", "somkit.MiniSom train_batch_offline"), ("mnist-shape", "MiniSom train_batch_offline"))
 
 
 if __name__ == "__main__":
