@@ -269,6 +269,32 @@ fn zero_rows_are_an_empty_dataset_and_zero_columns_an_error() {
     assert_eq!(message(read(&bytes)), "the data has no feature columns");
 }
 
+/// A Fortran-order array with no rows but 10^18 columns holds no data, yet the loader
+/// seeked to and read each of its columns in turn and never finished (the `npy` fuzz
+/// target times out on this header). An empty range now reads nothing.
+#[test]
+fn regression_npy_fortran_zero_rows_huge_columns() {
+    let bytes = npy_bytes(
+        "{'descr': '<f4', 'fortran_order': True, 'shape': (0, 1000000000000000000), }",
+        &[],
+    );
+    let (sender, receiver) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = sender.send(read(&bytes).map(|d| (d.rows(), d.dim())));
+    });
+    let loaded = receiver
+        .recv_timeout(std::time::Duration::from_secs(60))
+        .expect("loading an empty Fortran-order array finishes");
+    assert_eq!(loaded.unwrap(), (0, 1_000_000_000_000_000_000));
+    // The same with a row range that selects nothing, in a file with rows.
+    let bytes = npy_bytes(
+        "{'descr': '<f4', 'fortran_order': True, 'shape': (2, 2), }",
+        &[0; 16],
+    );
+    let data = npy::read_from(Cursor::new(&bytes), &NpyOptions::new().rows(1..1)).unwrap();
+    assert_eq!((data.rows(), data.dim()), (0, 2));
+}
+
 #[test]
 fn writes_what_numpy_writes() {
     // The writer's output for the fixture's values is byte for byte numpy's file.

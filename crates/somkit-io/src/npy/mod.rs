@@ -169,7 +169,9 @@ fn read_data<R: Read + Seek>(
     };
 
     let mut values = Vec::with_capacity(count);
-    if header.fortran_order && header.shape.len() == 2 {
+    // Only a non-empty range is read column by column: with no rows, the header's column
+    // count is not bounded by the file's length, and walking it could take forever.
+    if header.fortran_order && header.shape.len() == 2 && !wanted.is_empty() {
         let mut column_values = Vec::with_capacity(wanted.len());
         values.resize(count, 0.0);
         for column in 0..dim {
