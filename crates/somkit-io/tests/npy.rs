@@ -20,7 +20,7 @@ fn b_values() -> Vec<f32> {
 /// NPY version 1.0 bytes with this header dictionary and data.
 fn npy_bytes(dict: &str, data: &[u8]) -> Vec<u8> {
     let mut header = dict.to_owned();
-    while (10 + header.len() + 1) % 64 != 0 {
+    while !(10 + header.len() + 1).is_multiple_of(64) {
         header.push(' ');
     }
     header.push('\n');
