@@ -146,6 +146,53 @@ pub enum AssignError {
         /// The limit in force.
         limit: u128,
     },
+    /// A target needs more distinct robots than can still serve it.
+    #[error("target {target} needs {need} more distinct robots but only {available} can serve it")]
+    TargetNeedsTooMany {
+        /// Index of the target (in the problem at hand).
+        target: usize,
+        /// Distinct robots it still needs.
+        need: usize,
+        /// Robots that may serve it.
+        available: usize,
+    },
+    /// A plan does not fit its problem.
+    #[error("invalid plan: {reason}")]
+    InvalidPlan {
+        /// What is wrong.
+        reason: String,
+    },
+    /// Robots barred from targets are only meaningful when a robot may serve several targets.
+    #[error("barred robot-target pairs need the routing regime, not the assignment regime")]
+    BarredInAssignment,
+    /// The problem is too large for an exhaustive search.
+    #[error("{what} has {size}, more than the limit {limit} of the exhaustive search")]
+    TooLargeForEnumeration {
+        /// What is counted.
+        what: &'static str,
+        /// Its size, as text.
+        size: String,
+        /// The limit in force.
+        limit: u128,
+    },
+    /// A scenario names a robot or target that does not exist.
+    #[error("{context} names {role} {index}, but there are only {count} {role}s")]
+    UnknownIndex {
+        /// Robot or target.
+        role: Role,
+        /// The index named.
+        index: usize,
+        /// How many there are.
+        count: usize,
+        /// Where it was named, e.g. "the breakdown event at step 40".
+        context: String,
+    },
+    /// A scenario is inconsistent in a way no other variant names.
+    #[error("invalid scenario: {reason}")]
+    InvalidScenario {
+        /// What is wrong.
+        reason: String,
+    },
 }
 
 /// Shorthand for results of this crate.

@@ -14,6 +14,16 @@
 //!   count M!·S(K, M), min, max, mean, standard deviation, histogram, ranks.
 //! - [`stats`]: Hoeffding's closed forms, z-scores, Anderson–Darling, QQ data.
 //! - [`compare`]: SOM against optimum and random over seeded instances.
+//! - [`plan`]: planning problems (robots, open targets, what each still needs) and plans
+//!   (one ordered route per robot); the assignment and routing regimes.
+//! - [`routing`]: when a robot serves several targets (K < M): cheapest insertion, then
+//!   2-opt and relocate moves, for total length or min-max; the exact optimum of tiny
+//!   problems by enumeration.
+//! - [`som::kmneuron`]: the K·M-neuron SOM with workload balance, demands, and a network
+//!   kept warm between plans.
+//! - [`simulate`]: time-stepped runs of a JSON [`simulate::Scenario`] (moving targets,
+//!   robots breaking down, targets appearing) under a planner; the SOM against the
+//!   receding-horizon exact re-solve and the routing heuristic.
 //!
 //! ```
 //! use somkit_assign::{exact, generate::Generator, som::{KNeuronParams, KNeuronSom}};
@@ -33,8 +43,11 @@ pub mod error;
 pub mod exact;
 pub mod generate;
 pub mod instance;
+pub mod plan;
 pub mod point;
 pub mod random;
+pub mod routing;
+pub mod simulate;
 pub mod som;
 pub mod stats;
 

@@ -276,7 +276,7 @@ impl KNeuronSom {
     }
 }
 
-fn positive_min_separation(t: &[Point]) -> Option<f64> {
+pub(crate) fn positive_min_separation(t: &[Point]) -> Option<f64> {
     let mut best = f64::INFINITY;
     for a in 0..t.len() {
         for b in a + 1..t.len() {

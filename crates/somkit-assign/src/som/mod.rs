@@ -3,9 +3,15 @@
 //!
 //! - [`kneuron`]: K output neurons, one per robot (Zhu & Yang, Int. J. Robotics and
 //!   Automation 21(2), 2006).
+//! - [`kmneuron`]: K groups of M neurons with workload balance (Zhu & Yang, IEEE Trans.
+//!   Neural Networks 17(5), 2006): several targets per robot, demands, robots that break
+//!   down and targets that move. Its plans are feasible by construction (they are read
+//!   from the winners), so it needs no completion.
 
+pub mod kmneuron;
 pub mod kneuron;
 
+pub use kmneuron::{KmNeuronParams, KmNeuronSom, KmOutcome, Network};
 pub use kneuron::{KNeuronParams, KNeuronSom, Scaling};
 
 use crate::assignment::Assignment;
