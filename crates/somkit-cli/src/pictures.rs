@@ -53,14 +53,29 @@ pub fn class_labels(som: &Som) -> Vec<UnitLabel> {
 
 /// A picture size that follows the grid's aspect ratio: 800 pixels wide, room for the title.
 pub fn map_size(som: &Som) -> (u32, u32) {
+    (
+        800,
+        (760.0 * aspect(som) + 90.0).clamp(240.0, 1600.0) as u32,
+    )
+}
+
+/// Height over width of the drawn grid.
+fn aspect(som: &Som) -> f64 {
     let g = som.grid();
     let (rows, cols) = (g.rows() as f64, g.cols() as f64);
     let row_height = match g.topology() {
         somkit::Topology::Hexagonal => 0.75f64.sqrt(),
         somkit::Topology::Rectangular => 1.0,
     };
-    let aspect = (rows * row_height + 0.5) / (cols + 0.5);
-    (800, (760.0 * aspect + 90.0).clamp(240.0, 1600.0) as u32)
+    (rows * row_height + 0.5) / (cols + 0.5)
+}
+
+/// A heat-map size: the map's aspect plus room for the colour bar on the right.
+pub fn heat_size(som: &Som) -> (u32, u32) {
+    (
+        880,
+        (740.0 * aspect(som) + 90.0).clamp(320.0, 1600.0) as u32,
+    )
 }
 
 /// Draws a map of colours with labels.
@@ -90,6 +105,7 @@ pub fn u_matrix(out: &OutDir, stem: &str, som: &Som, title: &str) -> Result<Stri
         title: title.into(),
         bar_label: "mean distance to grid neighbours".into(),
         colormap: Colormap::Magma,
+        size: heat_size(som),
         ..HeatMapOptions::default()
     };
     out.picture(stem, |p| draw_heat_map(p, som.grid(), &u, &options))
@@ -108,6 +124,7 @@ pub fn hit_map(
         title: title.into(),
         bar_label: "samples won".into(),
         annotate: som.units() <= 400,
+        size: heat_size(som),
         ..HeatMapOptions::default()
     };
     out.picture(stem, |p| draw_heat_map(p, som.grid(), &hits, &options))
