@@ -564,3 +564,14 @@ fn rate_curve(out: &OutDir, rates: &[RateResult], plan: &ColorsPlan) -> Result<S
         draw_curves(p, &series, &options)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_zero_skips_the_initial_map() {
+        assert_eq!(first_zero(&[0.0, 0.5, 0.0, 0.1]), Some(2));
+        assert_eq!(first_zero(&[0.3, 0.2]), None);
+    }
+}

@@ -389,3 +389,25 @@ pub fn run(args: EnumerateArgs) -> Result<()> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use somkit_assign::generate::Generator;
+
+    #[test]
+    fn all_costs_counts_every_surjection_with_the_right_mean() {
+        for (k, m) in [(3, 3), (5, 2), (5, 3), (6, 4)] {
+            let inst = Generator::new(k, m).generate(9).unwrap();
+            let costs = all_costs(&inst, u128::MAX).unwrap();
+            assert_eq!(costs.len() as u128, arrangement_count(k, m).unwrap());
+            let e = enumerate(&inst, &EnumerationOptions::default().bins(4)).unwrap();
+            let mean = costs.iter().sum::<f64>() / costs.len() as f64;
+            assert!((mean - e.mean).abs() < 1e-9 * e.mean, "{k} x {m}");
+            let min = costs.iter().cloned().fold(f64::INFINITY, f64::min);
+            assert!((min - e.min).abs() < 1e-9);
+        }
+        let big = Generator::new(12, 12).generate(1).unwrap();
+        assert!(all_costs(&big, 1000).is_none());
+    }
+}

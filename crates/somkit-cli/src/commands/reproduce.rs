@@ -1096,3 +1096,28 @@ fn errata(md: &mut Markdown) {
          neighbour is at distance 1.",
     ]);
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_report_formula_overcounts_its_own_table() {
+        let formula: Vec<u128> = [2, 4, 8, 16, 20]
+            .iter()
+            .map(|&k| report_formula(k, 2))
+            .collect();
+        assert_eq!(formula, [2, 48, 3584, 3_932_160, 99_614_720]);
+        for (k, _, count, _) in REPORT_TABLE_1_1 {
+            assert_eq!(arrangement_count(k, 2), Some(count));
+        }
+    }
+
+    #[test]
+    fn permutations_in_the_report_order() {
+        let p = permutations(3);
+        assert_eq!(p.len(), 6);
+        assert_eq!(p[0], [0, 1, 2]);
+        assert_eq!(p[5], [2, 1, 0]);
+    }
+}

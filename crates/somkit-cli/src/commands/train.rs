@@ -551,3 +551,24 @@ pub fn run(args: TrainArgs) -> Result<()> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn image_shapes() {
+        assert_eq!(parse_image("28x28").unwrap(), (28, 28));
+        assert_eq!(parse_image("2X3").unwrap(), (2, 3));
+        assert!(parse_image("0x3").is_err());
+        assert!(parse_image("28").is_err());
+    }
+
+    #[test]
+    fn schedules_scale_their_time_constant_to_the_run() {
+        let s = ScheduleSpec::new("x", ScheduleArg::Exponential, 1.0, 0.0, 0.5).unwrap();
+        assert_eq!(s.schedule(100), Schedule::exponential(1.0, 50.0));
+        assert!(ScheduleSpec::new("x", ScheduleArg::Linear, 1.0, -1.0, 0.5).is_err());
+        assert!(ScheduleSpec::new("x", ScheduleArg::Inverse, 1.0, 0.0, 0.0).is_err());
+    }
+}
