@@ -32,7 +32,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let em = exact::solve(&p, Objective::MinMax, exact::DEFAULT_LIMIT)?;
             let ht = routing::solve(&p, Objective::TotalLength)?;
             let hm = routing::solve(&p, Objective::MinMax)?;
-            let som = KmNeuronSom::new(KmNeuronParams::default().with_seed(seed + i))?.solve(&inst)?;
+            let som =
+                KmNeuronSom::new(KmNeuronParams::default().with_seed(seed + i))?.solve(&inst)?;
             let rows = [
                 (et.total, et.max, &et.lengths),
                 (em.total, em.max, &em.lengths),
