@@ -3,7 +3,9 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
-use crate::commands::{assign, classify, colors, digits, enumerate, map, reproduce, train};
+use crate::commands::{
+    assign, classify, colors, digits, enumerate, map, reproduce, simulate, train,
+};
 
 /// Self-organizing maps and SOM-based multi-robot task assignment.
 #[derive(Parser, Debug)]
@@ -31,6 +33,8 @@ pub enum Command {
     Assign(assign::AssignArgs),
     /// Enumerate every arrangement of an instance: count, moments, histogram, normality.
     Enumerate(enumerate::EnumerateArgs),
+    /// Simulate a scenario (moving targets, breakdowns) with the K·M-neuron SOM and baselines.
+    Simulate(simulate::SimulateArgs),
     /// Run every experiment of the report and write REPORT.md beside the pictures.
     Reproduce(reproduce::ReproduceArgs),
 }
@@ -46,6 +50,7 @@ impl Command {
             Command::Digits(a) => digits::run(a),
             Command::Assign(a) => assign::run(a),
             Command::Enumerate(a) => enumerate::run(a),
+            Command::Simulate(a) => simulate::run(a),
             Command::Reproduce(a) => reproduce::run(a),
         }
     }

@@ -7,4 +7,5 @@ pub mod digits;
 pub mod enumerate;
 pub mod map;
 pub mod reproduce;
+pub mod simulate;
 pub mod train;

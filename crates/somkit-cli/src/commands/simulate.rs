@@ -1,0 +1,388 @@
+//! `somkit simulate`: runs a task-assignment scenario (targets that move, robots that break
+//! down, targets that appear) with the K·M-neuron SOM and the baselines, prints the
+//! comparison (or one JSON object), and draws each planner's trajectories and an animation
+//! of one run (a PNG frame sequence and a GIF).
+
+use std::path::PathBuf;
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use somkit_assign::simulate::{compare, Event, Scenario, SimulationResult, Status};
+use somkit_assign::Point;
+use somkit_viz::{draw_assignment, AssignmentOptions};
+
+use crate::output::{print_json, write_atomic, OutDir};
+use crate::progress::Progress;
+use crate::table::{num, Table};
+
+/// Flags of `somkit simulate`.
+#[derive(Args, Debug, Clone)]
+pub struct SimulateArgs {
+    /// Scenario file (JSON: robots, targets, demands, speed, events; see
+    /// data/scenarios/README.md).
+    #[arg(long, value_name = "FILE")]
+    pub scenario: PathBuf,
+    /// Seed of the random walks and of the SOM (default: the scenario's own seed).
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+    /// The planner whose run is animated.
+    #[arg(long, value_enum, default_value_t = Animated::Som)]
+    pub animate: Animated,
+    /// Frames of the animation at most, spread evenly over the run (0: no animation).
+    #[arg(long, default_value_t = 60, value_name = "N")]
+    pub frames: usize,
+    /// Folder the results are written to (created when needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print one JSON object on standard output instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// No progress bars or messages on standard error.
+    #[arg(long, short)]
+    pub quiet: bool,
+    /// Also write the trajectory pictures as SVG beside their PNG.
+    #[arg(long)]
+    pub svg: bool,
+}
+
+/// A planner of the comparison.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Animated {
+    /// The K·M-neuron SOM.
+    Som,
+    /// The baseline for total length (exact re-solve, or the routing heuristic).
+    BaselineTotal,
+    /// The baseline for the longest path (bottleneck assignment, or min-max routing).
+    BaselineMinmax,
+}
+
+/// File-name stems of the planners, in the order of `simulate::standard_planners`.
+const STEMS: [&str; 3] = ["som", "baseline_total", "baseline_minmax"];
+
+/// Most frames an animation may have.
+const MAX_FRAMES: usize = 1000;
+
+/// Size of an animation frame in pixels.
+const FRAME_SIZE: (u32, u32) = (640, 512);
+
+/// Runs `somkit simulate`.
+pub fn run(args: SimulateArgs) -> Result<()> {
+    if args.frames > MAX_FRAMES {
+        bail!("--frames must be at most {MAX_FRAMES}, not {}", args.frames);
+    }
+    let text = std::fs::read_to_string(&args.scenario)
+        .with_context(|| format!("cannot read scenario file {}", args.scenario.display()))?;
+    let scenario = Scenario::from_json(&text)
+        .with_context(|| format!("bad scenario file {}", args.scenario.display()))?;
+    let seed = args.seed.unwrap_or(scenario.seed);
+    let scenario = scenario.with_seed(seed);
+    let progress = Progress::new(args.quiet || args.json);
+    let (results, comparison) = compare(&scenario, seed).context("the simulation failed")?;
+
+    let out = OutDir::new(
+        args.out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("out/simulate")),
+        args.svg,
+    );
+    out.write("scenario.json", scenario.to_json().as_bytes())?;
+    let mut files = vec!["scenario.json".to_string()];
+    for (r, stem) in results.iter().zip(STEMS) {
+        let name = format!("simulation_{stem}.json");
+        out.write_json(&name, r)?;
+        files.push(name);
+        files.push(draw_trajectories(&out, stem, &scenario, r)?);
+    }
+    let which = args.animate as usize;
+    if args.frames > 0 {
+        files.extend(animate(
+            &out,
+            STEMS[which],
+            &scenario,
+            &results[which],
+            args.frames,
+            &progress,
+        )?);
+    }
+    let obj = json!({
+        "scenario": scenario.name,
+        "file": args.scenario.display().to_string(),
+        "seed": seed,
+        "robots": scenario.robots.len(),
+        "targets": scenario.total_targets(),
+        "runs": comparison.runs,
+        "gaps": comparison.gaps,
+        "files": files,
+    });
+    out.write_json("result.json", &obj)?;
+    if args.json {
+        print_json(&obj);
+        return Ok(());
+    }
+    let mut t = Table::new([
+        "planner",
+        "status",
+        "completion step",
+        "total distance",
+        "max path",
+        "balance",
+        "idle",
+        "plans",
+    ]);
+    for r in &comparison.runs {
+        t.row([
+            r.planner.clone(),
+            status_text(&r.status),
+            r.completion_step.map_or("—".into(), |s| s.to_string()),
+            num(r.total_distance, 4),
+            num(r.max_path, 4),
+            r.balance.map_or("—".into(), |b| num(b, 3)),
+            r.idle_robots.to_string(),
+            r.plans.to_string(),
+        ]);
+    }
+    print!("{t}");
+    let mut g = Table::new([
+        "SOM against",
+        "gap: total distance",
+        "gap: max path",
+        "gap: completion",
+    ]);
+    let pct = |v: Option<f64>| v.map_or("—".into(), |x| format!("{:+.2} %", 100.0 * x));
+    for gap in &comparison.gaps {
+        g.row([
+            gap.baseline.clone(),
+            pct(gap.total_distance),
+            pct(gap.max_path),
+            pct(gap.completion),
+        ]);
+    }
+    print!("\n{g}");
+    progress.note(format!("wrote {}", out.root().display()));
+    Ok(())
+}
+
+/// A run's end in words.
+fn status_text(s: &Status) -> String {
+    match s {
+        Status::Completed { .. } => "completed".into(),
+        Status::TimedOut { step } => format!("timed out at step {step}"),
+        Status::Infeasible { step, shortfalls } => {
+            let what: Vec<String> = shortfalls
+                .iter()
+                .map(|f| match f.target {
+                    Some(j) => format!("target {j} needs {}, {} left", f.needs, f.available),
+                    None => format!("{} needed, {} left", f.needs, f.available),
+                })
+                .collect();
+            format!("infeasible at step {step} ({})", what.join("; "))
+        }
+    }
+}
+
+fn xy(p: &Point) -> (f64, f64) {
+    (p.x, p.y)
+}
+
+/// A polyline without repeated consecutive points.
+fn polyline(points: &[Point]) -> Vec<(f64, f64)> {
+    let mut v: Vec<(f64, f64)> = Vec::with_capacity(points.len());
+    for p in points {
+        if v.last() != Some(&xy(p)) {
+            v.push(xy(p));
+        }
+    }
+    v
+}
+
+/// Where each target is at `step`, or where it will appear.
+fn target_at(r: &SimulationResult, j: usize, step: usize) -> Point {
+    r.target_tracks[j][..=step.min(r.target_tracks[j].len() - 1)]
+        .iter()
+        .rev()
+        .flatten()
+        .next()
+        .copied()
+        .or_else(|| r.target_tracks[j].iter().flatten().next().copied())
+        .unwrap_or_default()
+}
+
+fn draw_trajectories(
+    out: &OutDir,
+    stem: &str,
+    scenario: &Scenario,
+    r: &SimulationResult,
+) -> Result<String> {
+    let last = r.status.step();
+    let robots: Vec<(f64, f64)> = scenario.robots.iter().map(xy).collect();
+    let targets: Vec<(f64, f64)> = (0..r.target_tracks.len())
+        .map(|j| xy(&target_at(r, j, last)))
+        .collect();
+    let paths: Vec<Vec<(f64, f64)>> = r.trajectories.iter().map(|t| polyline(t)).collect();
+    let options = AssignmentOptions {
+        title: format!(
+            "{}: {}, {}",
+            scenario.name,
+            r.planner,
+            status_text(&r.status)
+        ),
+        cost: Some(r.total_distance),
+        labels: robots.len() <= 30 && targets.len() <= 40,
+        ..AssignmentOptions::default()
+    };
+    out.picture(&format!("trajectories_{stem}"), |p| {
+        draw_assignment(p, &robots, &targets, &[], &paths, &options)
+    })
+}
+
+/// Draws the frames of one run into `frames_<stem>/` and assembles `run_<stem>.gif`;
+/// returns the files written.
+fn animate(
+    out: &OutDir,
+    stem: &str,
+    scenario: &Scenario,
+    r: &SimulationResult,
+    frames: usize,
+    progress: &Progress,
+) -> Result<Vec<String>> {
+    let last = r.status.step();
+    let n = frames.min(last + 1);
+    let steps: Vec<usize> = if n <= 1 {
+        vec![last]
+    } else {
+        (0..n)
+            .map(|i| ((i * last) as f64 / (n - 1) as f64).round() as usize)
+            .collect()
+    };
+    let dir = OutDir::new(out.path(&format!("frames_{stem}")), false);
+    let m = r.target_tracks.len();
+    let mut bar = progress.bar(steps.len() as u64, "frames");
+    let mut written = Vec::with_capacity(steps.len() + 1);
+    let mut gif = GifWriter::new(FRAME_SIZE)?;
+    for (i, &s) in steps.iter().enumerate() {
+        let robots: Vec<(f64, f64)> = r.trajectories.iter().map(|t| xy(&t[s])).collect();
+        let exists = |j: usize| r.target_tracks[j][s].is_some();
+        let open: Vec<usize> = (0..m)
+            .filter(|&j| exists(j) && r.done_at[j].is_none_or(|d| d > s))
+            .collect();
+        let shown: Vec<usize> = if !open.is_empty() {
+            open
+        } else if (0..m).any(exists) {
+            (0..m).filter(|&j| exists(j)).collect()
+        } else {
+            (0..m).collect()
+        };
+        let targets: Vec<(f64, f64)> = shown.iter().map(|&j| xy(&target_at(r, j, s))).collect();
+        let paths: Vec<Vec<(f64, f64)>> =
+            r.trajectories.iter().map(|t| polyline(&t[..=s])).collect();
+        let done = r
+            .done_at
+            .iter()
+            .filter(|d| d.is_some_and(|d| d <= s))
+            .count();
+        let broken = (0..scenario.robots.len())
+            .filter(|&k| {
+                scenario.events.iter().any(
+                    |e| matches!(e, Event::Breakdown { at, robots } if *at <= s && robots.contains(&k)),
+                )
+            })
+            .count();
+        let options = AssignmentOptions {
+            title: format!(
+                "{} · {} · step {s}: {done}/{m} targets done{}",
+                scenario.name,
+                r.planner,
+                if broken > 0 {
+                    format!(", {broken} broken")
+                } else {
+                    String::new()
+                }
+            ),
+            size: FRAME_SIZE,
+            labels: false,
+            max_legend_paths: 0,
+            ..AssignmentOptions::default()
+        };
+        let name = format!("frame_{i:04}");
+        let png = dir.picture(&name, |p| {
+            draw_assignment(p, &robots, &targets, &[], &paths, &options)
+        })?;
+        let delay = if i + 1 == steps.len() { 150 } else { 8 };
+        gif.add_png(&dir.path(&png), delay)?;
+        written.push(format!("frames_{stem}/{png}"));
+        bar.inc(1);
+    }
+    bar.finish();
+    let name = format!("run_{stem}.gif");
+    write_atomic(&out.path(&name), &gif.finish()?)?;
+    written.push(name);
+    Ok(written)
+}
+
+/// An animated GIF built from PNG frames of one size.
+struct GifWriter {
+    encoder: gif::Encoder<Vec<u8>>,
+    size: (u16, u16),
+}
+
+impl GifWriter {
+    fn new(size: (u32, u32)) -> Result<Self> {
+        let size = (size.0 as u16, size.1 as u16);
+        let mut encoder =
+            gif::Encoder::new(Vec::new(), size.0, size.1, &[]).context("cannot start the GIF")?;
+        encoder
+            .set_repeat(gif::Repeat::Infinite)
+            .context("cannot start the GIF")?;
+        Ok(GifWriter { encoder, size })
+    }
+
+    /// Appends the PNG at `path`, shown for `delay` hundredths of a second.
+    fn add_png(&mut self, path: &std::path::Path, delay: u16) -> Result<()> {
+        let file = std::fs::File::open(path)
+            .with_context(|| format!("cannot read frame {}", path.display()))?;
+        let mut decoder = png::Decoder::new(std::io::BufReader::new(file));
+        decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+        let mut reader = decoder
+            .read_info()
+            .with_context(|| format!("cannot decode frame {}", path.display()))?;
+        let mut buf = vec![0; reader.output_buffer_size()];
+        let info = reader
+            .next_frame(&mut buf)
+            .with_context(|| format!("cannot decode frame {}", path.display()))?;
+        if (info.width, info.height) != (self.size.0 as u32, self.size.1 as u32) {
+            bail!(
+                "frame {} is {} x {}, not {} x {}",
+                path.display(),
+                info.width,
+                info.height,
+                self.size.0,
+                self.size.1
+            );
+        }
+        let pixels = &buf[..info.line_size * info.height as usize];
+        let rgb: Vec<u8> = match info.color_type {
+            png::ColorType::Rgb => pixels.to_vec(),
+            png::ColorType::Rgba => pixels
+                .chunks_exact(4)
+                .flat_map(|p| [p[0], p[1], p[2]])
+                .collect(),
+            png::ColorType::Grayscale => pixels.iter().flat_map(|&g| [g, g, g]).collect(),
+            png::ColorType::GrayscaleAlpha => pixels
+                .chunks_exact(2)
+                .flat_map(|p| [p[0], p[0], p[0]])
+                .collect(),
+            other => bail!("frame {} has colour type {other:?}", path.display()),
+        };
+        let mut frame = gif::Frame::from_rgb_speed(self.size.0, self.size.1, &rgb, 10);
+        frame.delay = delay;
+        self.encoder
+            .write_frame(&frame)
+            .context("cannot write a GIF frame")?;
+        Ok(())
+    }
+
+    fn finish(self) -> Result<Vec<u8>> {
+        self.encoder.into_inner().context("cannot finish the GIF")
+    }
+}
