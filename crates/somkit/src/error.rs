@@ -100,6 +100,15 @@ pub enum SomError {
         /// Number of samples.
         samples: usize,
     },
+    /// Training drove a weight to infinity or NaN (a learning rate too large for the
+    /// neighbourhood, such as a mexican hat pushing units away without bound).
+    #[error("training diverged in epoch {epoch}: unit {unit} has a non-finite weight; lower the learning rate (a mexican hat with a large learning rate pushes units away without bound)")]
+    Diverged {
+        /// The epoch (1-based) after which the codebook was not finite.
+        epoch: usize,
+        /// The first unit with a non-finite weight.
+        unit: usize,
+    },
     /// A map has no labelled unit, so it cannot classify.
     #[error("no unit of the map carries a label: train label votes before classifying")]
     NoLabels,

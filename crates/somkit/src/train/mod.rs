@@ -202,6 +202,19 @@ impl TrainConfig {
     }
 }
 
+impl Som {
+    /// Fails with [`SomError::Diverged`] when a weight is no longer finite.
+    fn check_finite(&self, epoch: usize) -> Result<()> {
+        match self.codebook().iter().position(|w| !w.is_finite()) {
+            None => Ok(()),
+            Some(pos) => Err(SomError::Diverged {
+                epoch,
+                unit: pos / self.dim(),
+            }),
+        }
+    }
+}
+
 /// A checked training configuration, ready to train maps on its grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trainer {
@@ -315,6 +328,7 @@ impl Trainer {
                     (0.0, sigma)
                 }
             };
+            som.check_finite(epoch + 1)?;
             let rec = self.config.record;
             let entry = EpochReport {
                 epoch: epoch + 1,
@@ -388,6 +402,7 @@ impl Trainer {
         let (lr, sigma) = online::present(self, som, data, presentations, &time, &mut |done| {
             observer.on_progress(done, total)
         });
+        som.check_finite(1)?;
         let entry = EpochReport {
             epoch: 1,
             epochs: 1,
@@ -425,6 +440,7 @@ impl Trainer {
         }
         let sigma = self.sigma(epoch, 1);
         batch::apply(som, &sums.compact(), &self.config.neighbourhood, sigma);
+        som.check_finite(epoch + 1)?;
         Ok(sigma)
     }
 

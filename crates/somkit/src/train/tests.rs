@@ -443,3 +443,19 @@ fn presentations_equal_an_epoch_in_the_same_order() {
         .train_presentations(&mut b, &data, &[25], &mut ())
         .is_err());
 }
+
+#[test]
+fn divergence_is_an_error_not_a_silent_nan() {
+    let x = random_values(200 * 3, 12);
+    let data = Samples::new(&x, 3).unwrap();
+    let grid = Grid::rectangular(6, 6).unwrap();
+    let trainer = TrainConfig::online(50)
+        .neighbourhood(Neighbourhood::new(Kernel::MexicanHat))
+        .learning_rate(Schedule::constant(3.0))
+        .radius(Schedule::constant(3.0))
+        .check(&grid)
+        .unwrap();
+    let mut som = Som::initialised(grid, &data, &Init::Uniform, 0).unwrap();
+    let err = trainer.train(&mut som, &data, &mut ()).unwrap_err();
+    assert!(matches!(err, SomError::Diverged { .. }), "{err}");
+}
