@@ -37,6 +37,9 @@
 //!   seed alone, so every planner sees the same motion.
 //! - `path`: the target moves at `speed` along the waypoints in order at every step after
 //!   `at`, and stays at the last one.
+//!
+//! A motion of a target that has not appeared yet takes effect once it has (a path then
+//! starts from where the target appeared).
 
 use serde::{Deserialize, Serialize};
 
