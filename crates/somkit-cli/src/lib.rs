@@ -24,6 +24,7 @@ pub mod args;
 pub mod cli;
 pub mod commands;
 pub mod datasets;
+pub mod distributed;
 pub mod output;
 pub mod pictures;
 pub mod progress;

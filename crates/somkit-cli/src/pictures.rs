@@ -119,7 +119,17 @@ pub fn hit_map(
     samples: &Samples,
     title: &str,
 ) -> Result<String> {
-    let hits = som.hit_map(samples)?;
+    hit_counts(out, stem, som, &som.hit_map(samples)?, title)
+}
+
+/// Draws a hit map from counts already made (samples won per unit).
+pub fn hit_counts(
+    out: &OutDir,
+    stem: &str,
+    som: &Som,
+    hits: &[u64],
+    title: &str,
+) -> Result<String> {
     let options = HeatMapOptions {
         title: title.into(),
         bar_label: "samples won".into(),
@@ -127,7 +137,7 @@ pub fn hit_map(
         size: heat_size(som),
         ..HeatMapOptions::default()
     };
-    out.picture(stem, |p| draw_heat_map(p, som.grid(), &hits, &options))
+    out.picture(stem, |p| draw_heat_map(p, som.grid(), hits, &options))
 }
 
 /// Draws the component planes (at most 16).

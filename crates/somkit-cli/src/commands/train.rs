@@ -100,6 +100,10 @@ pub struct TrainArgs {
     /// Write no pictures.
     #[arg(long)]
     pub no_pictures: bool,
+    /// Train across the processes of an MPI job (start with `mpirun -np P`; batch mode;
+    /// needs a build with the `mpi` feature). Each process reads only its slice of the rows.
+    #[arg(long)]
+    pub distributed: bool,
     /// Common flags.
     #[command(flatten)]
     pub common: Common,
@@ -411,6 +415,9 @@ impl TrainPlan {
 
 /// Runs `somkit train`.
 pub fn run(args: TrainArgs) -> Result<()> {
+    if args.distributed {
+        return crate::distributed::run(args);
+    }
     let plan = args.plan()?;
     let progress = Progress::new(args.common.quiet);
     let data = plan.input.load()?;

@@ -1,0 +1,281 @@
+//! One distributed `somkit train` run, from MPI's start to its end.
+
+use std::collections::hash_map::DefaultHasher;
+use std::hash::{Hash, Hasher};
+
+use anyhow::{bail, Context, Result};
+use mpi::Threading;
+use serde_json::json;
+use somkit::{Quality, Samples};
+use somkit_io::Dataset;
+
+use super::comm::Comm;
+use super::epochs::{rebuilt, EpochSeconds, Run};
+use super::init::{self, Layout};
+use super::results::{self, Summary};
+use super::slice;
+use crate::commands::train::{InitArg, ModeArg, TrainArgs, TrainPlan};
+use crate::progress::Progress;
+use crate::training::MeasuredRun;
+
+/// Starts MPI, trains, and finalises MPI before returning.
+pub fn run(args: TrainArgs) -> Result<()> {
+    let (universe, _) = mpi::initialize_with_threading(Threading::Funneled)
+        .context("MPI was already started in this process")?;
+    let comm = Comm::new(universe.world());
+    let result = job(&args, &comm);
+    drop(comm);
+    drop(universe);
+    result
+}
+
+/// A local failure in a phase where the other ranks cannot be told (they are inside a
+/// collective operation): print it and end the whole job.
+fn must<T>(comm: &Comm, result: Result<T>) -> T {
+    result.unwrap_or_else(|e| {
+        eprintln!(
+            "somkit: error: rank {} of {}: {e:#}",
+            comm.rank(),
+            comm.size()
+        );
+        comm.abort(1)
+    })
+}
+
+fn job(args: &TrainArgs, comm: &Comm) -> Result<()> {
+    let (rank, ranks) = (comm.rank(), comm.size());
+    let progress = if comm.is_root() {
+        Progress::new(args.common.quiet)
+    } else {
+        Progress::silent()
+    };
+
+    // 1. Every rank checks the settings and learns the row count on its own; then they
+    //    compare notes.
+    let (plan, sizes) = settle(
+        comm,
+        || {
+            if args.mode != ModeArg::Batch {
+                bail!("distributed training runs the batch map: give --mode batch");
+            }
+            let plan = args.plan()?;
+            let rows = slice::count_rows(&plan.input)?;
+            Ok((plan, vec![rows as u64]))
+        },
+        1,
+        "read the settings and the size of its input",
+    )?;
+    let rows = sizes[0][0] as usize;
+    if sizes.iter().any(|s| s[0] as usize != rows) {
+        let seen: Vec<String> = sizes
+            .iter()
+            .enumerate()
+            .map(|(r, s)| format!("rank {r}: {} rows", s[0]))
+            .collect();
+        bail!(
+            "rank {rank} of {ranks}: the ranks see inputs of different sizes ({}); every rank must read the same data",
+            seen.join(", ")
+        );
+    }
+    if rows < ranks {
+        bail!("rank {rank} of {ranks}: the input has {rows} rows, fewer than the {ranks} ranks");
+    }
+
+    // 2. Every rank loads its slice; then they compare shapes and settings.
+    let range = slice::slice(rows, ranks, rank);
+    let ((data, trainer), shapes) = settle(
+        comm,
+        || {
+            let data = slice::load(&plan.input, range.clone())?;
+            let samples = samples_of(&data, plan.input.allow_missing)?;
+            check_image(&plan, data.dim())?;
+            let trainer = plan.trainer(rows)?;
+            let facts = vec![
+                data.dim() as u64,
+                samples.has_missing() as u64,
+                data.labels().is_some() as u64,
+                fingerprint(&plan),
+            ];
+            Ok(((data, trainer), facts))
+        },
+        4,
+        "load its slice of the input",
+    )?;
+    let dim = data.dim();
+    for (what, col) in [("dimensions", 0), ("labels", 2), ("training settings", 3)] {
+        if shapes.iter().any(|s| s[col] != shapes[0][col]) {
+            bail!("rank {rank} of {ranks}: the ranks disagree on the data's {what}; every rank must read the same data with the same flags");
+        }
+    }
+    let per_component = shapes.iter().any(|s| s[1] != 0);
+    let samples = samples_of(&data, plan.input.allow_missing)?;
+
+    // 3. The same initial map everywhere.
+    let layout = Layout {
+        rows,
+        start: range.start,
+        missing: per_component,
+    };
+    let codebook = init::codebook(
+        comm,
+        plan.grid,
+        &samples,
+        &plan.init,
+        args.common.seed,
+        &layout,
+    )?;
+    let mut som = must(comm, rebuilt(plan.grid, dim, codebook, plan.distance));
+
+    // 4. The epochs.
+    let run = Run {
+        comm,
+        trainer: &trainer,
+        samples: &samples,
+        rows,
+        per_component,
+        measure: plan.measure,
+    };
+    let mut bar = progress.bar(0, "training");
+    let (measured, seconds) = run.train(&mut som, &mut bar)?;
+    bar.finish();
+
+    // 5. Hits and labels over all ranks; rank 0 writes.
+    let hits = must(
+        comm,
+        results::hits_and_votes(comm, &mut som, &samples, data.labels()),
+    );
+    let written = match hits {
+        Some(hits) => {
+            let outcome = Outcome {
+                som: &som,
+                data: &data,
+                hits: &hits,
+                rows,
+                ranks,
+                measured,
+                seconds,
+            };
+            write(args, &plan, outcome, &progress)
+        }
+        None => Ok(()),
+    };
+    comm.from_root(written.map(|_| Vec::<u8>::new()), 0, "write the results")?;
+    Ok(())
+}
+
+/// Runs a phase's local work, then the status exchange: `Ok` with the phase's value and
+/// every rank's `len` numbers when every rank succeeded, an error on every rank otherwise.
+fn settle<T>(
+    comm: &Comm,
+    local: impl FnOnce() -> Result<(T, Vec<u64>)>,
+    len: usize,
+    what: &str,
+) -> Result<(T, Vec<Vec<u64>>)> {
+    let (value, numbers) = match local() {
+        Ok((v, n)) => (Some(v), Ok(n)),
+        Err(e) => (None, Err(e)),
+    };
+    let all = comm.agree(numbers, len, what)?;
+    Ok((value.expect("this rank succeeded"), all))
+}
+
+fn samples_of(data: &Dataset, allow_missing: bool) -> Result<Samples<'_>> {
+    let samples = if allow_missing {
+        Samples::with_missing(data.values(), data.dim())
+    } else {
+        Samples::new(data.values(), data.dim())
+    };
+    samples.context("bad values")
+}
+
+/// The codebook image shape: `--image`, or 28 × 28 for 784-dimensional data.
+fn image_of(plan: &TrainPlan, dim: usize) -> Option<(usize, usize)> {
+    plan.image.or((dim == 784).then_some((28, 28)))
+}
+
+fn check_image(plan: &TrainPlan, dim: usize) -> Result<()> {
+    if let Some((h, w)) = image_of(plan, dim) {
+        if h * w != dim {
+            bail!(
+                "--image {h}x{w} has {} pixels, but the data has dimension {dim}",
+                h * w
+            );
+        }
+    }
+    Ok(())
+}
+
+/// A hash of every setting that must be the same on every rank (not the input's path,
+/// which may differ from machine to machine).
+fn fingerprint(plan: &TrainPlan) -> u64 {
+    let mut h = DefaultHasher::new();
+    format!(
+        "{:?} {:?} {:?} {:?} {:?} {:?} {:?} {}",
+        plan.grid,
+        plan.config,
+        plan.lr,
+        plan.sigma,
+        plan.init,
+        plan.distance,
+        plan.measure,
+        plan.input.allow_missing
+    )
+    .hash(&mut h);
+    h.finish()
+}
+
+/// What the run did, for rank 0 to write.
+struct Outcome<'a> {
+    som: &'a somkit::Som,
+    data: &'a Dataset,
+    hits: &'a [u64],
+    rows: usize,
+    ranks: usize,
+    measured: MeasuredRun,
+    seconds: EpochSeconds,
+}
+
+fn write(args: &TrainArgs, plan: &TrainPlan, o: Outcome, progress: &Progress) -> Result<()> {
+    let quality = o
+        .measured
+        .history
+        .last()
+        .map(|r| Quality {
+            quantization_error: r.quantization_error,
+            topographic_error: r.topographic_error,
+            loss: r.loss,
+        })
+        .context("the run measured nothing")?;
+    let slices: Vec<[usize; 2]> = (0..o.ranks)
+        .map(|r| {
+            let s = slice::slice(o.rows, o.ranks, r);
+            [s.start, s.end]
+        })
+        .collect();
+    let init_from = match args.init {
+        InitArg::Pca => "rank 0's slice",
+        InitArg::Constant => "no data",
+        InitArg::Uniform | InitArg::Samples => "all ranks",
+    };
+    let summary = Summary {
+        args,
+        plan,
+        hits: o.hits,
+        quality,
+        rows: o.rows,
+        feature_names: o.data.feature_names(),
+        image: image_of(plan, o.som.dim()),
+        metrics: json!({
+            "history": o.measured.history,
+            "distributed": {
+                "ranks": o.ranks,
+                "slices": slices,
+                "init_from": init_from,
+                "threads_per_rank": rayon::current_num_threads(),
+                "seconds": o.seconds,
+            },
+        }),
+        train_seconds: o.measured.train_seconds,
+    };
+    results::write(o.som, &summary, progress)
+}

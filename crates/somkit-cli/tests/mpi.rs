@@ -1,0 +1,1 @@
+//! Distributed training under `mpirun` (built only with `--features mpi`).
