@@ -45,6 +45,11 @@ impl Comm {
         self.rank == 0
     }
 
+    /// Waits until every rank is here.
+    pub fn barrier(&self) {
+        self.world.barrier();
+    }
+
     /// Ends every process of the job at once (for errors no other rank can know about).
     pub fn abort(&self, code: i32) -> ! {
         self.world.abort(code)

@@ -2,6 +2,7 @@
 
 use std::collections::hash_map::DefaultHasher;
 use std::hash::{Hash, Hasher};
+use std::io::Write;
 
 use anyhow::{bail, Context, Result};
 use mpi::Threading;
@@ -18,28 +19,43 @@ use crate::commands::train::{InitArg, ModeArg, TrainArgs, TrainPlan};
 use crate::progress::Progress;
 use crate::training::MeasuredRun;
 
-/// Starts MPI, trains, and finalises MPI before returning.
+/// Starts MPI, trains, and finalises MPI before returning. On failure every rank prints
+/// its message and waits for the others before exiting with status 1: mpirun ends the
+/// whole job as soon as one process exits with an error, which would cut off the
+/// messages of ranks still on their way.
 pub fn run(args: TrainArgs) -> Result<()> {
     let (universe, _) = mpi::initialize_with_threading(Threading::Funneled)
         .context("MPI was already started in this process")?;
     let comm = Comm::new(universe.world());
     let result = job(&args, &comm);
+    if let Err(e) = &result {
+        say(&format!("{e:#}"));
+    }
+    // Every path through `job` ends here on every rank (failures no other rank could
+    // hear of have aborted the job instead).
+    comm.barrier();
     drop(comm);
     drop(universe);
-    result
+    if result.is_err() {
+        std::process::exit(1);
+    }
+    Ok(())
 }
 
 /// A local failure in a phase where the other ranks cannot be told (they are inside a
 /// collective operation): print it and end the whole job.
 fn must<T>(comm: &Comm, result: Result<T>) -> T {
     result.unwrap_or_else(|e| {
-        eprintln!(
-            "somkit: error: rank {} of {}: {e:#}",
-            comm.rank(),
-            comm.size()
-        );
+        say(&format!("rank {} of {}: {e:#}", comm.rank(), comm.size()));
         comm.abort(1)
     })
+}
+
+/// Prints an error line with one write, so that mpirun, which merges the ranks' output,
+/// does not interleave it with another rank's.
+fn say(message: &str) {
+    let line = format!("somkit: error: {message}\n");
+    let _ = std::io::stderr().write_all(line.as_bytes());
 }
 
 fn job(args: &TrainArgs, comm: &Comm) -> Result<()> {
