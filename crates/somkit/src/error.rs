@@ -63,7 +63,11 @@ pub enum SomError {
         cols: usize,
     },
     /// The map is too large to hold in memory.
-    #[error("a {rows} x {cols} map of dimension {dim} needs {bytes} bytes, more than the limit of {limit} bytes")]
+    #[error(
+        "a {rows} x {cols} map of dimension {dim} needs {bytes} bytes ({}), more than the limit of {limit} bytes ({})",
+        human_bytes(*bytes),
+        human_bytes(*limit)
+    )]
     MapTooLarge {
         /// Requested rows.
         rows: usize,
@@ -71,7 +75,8 @@ pub enum SomError {
         cols: usize,
         /// Dimension of each codebook vector.
         dim: usize,
-        /// Bytes the codebook would take.
+        /// Bytes needed: the codebook alone, or with the buffers of training when the caller
+        /// estimates those too.
         bytes: u128,
         /// The limit in bytes.
         limit: u128,
@@ -147,5 +152,51 @@ impl SomError {
     }
 }
 
+/// A byte count in binary units with three significant digits: `512 B`, `1.50 KiB`,
+/// `16.0 GiB`, `1.09 TiB`.
+pub fn human_bytes(bytes: u128) -> String {
+    const UNITS: [&str; 6] = ["B", "KiB", "MiB", "GiB", "TiB", "PiB"];
+    let mut value = bytes as f64;
+    let mut unit = 0;
+    while value >= 1024.0 && unit + 1 < UNITS.len() {
+        value /= 1024.0;
+        unit += 1;
+    }
+    match unit {
+        0 => format!("{bytes} B"),
+        _ if value < 10.0 => format!("{value:.2} {}", UNITS[unit]),
+        _ if value < 100.0 => format!("{value:.1} {}", UNITS[unit]),
+        _ => format!("{value:.0} {}", UNITS[unit]),
+    }
+}
+
 /// Result type of the SOM library.
 pub type Result<T, E = SomError> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn byte_counts_read_in_binary_units() {
+        assert_eq!(human_bytes(512), "512 B");
+        assert_eq!(human_bytes(1536), "1.50 KiB");
+        assert_eq!(human_bytes(16 << 30), "16.0 GiB");
+        assert_eq!(human_bytes(120_000_000_000), "112 GiB");
+    }
+
+    #[test]
+    fn a_map_too_large_names_both_sizes() {
+        let e = SomError::MapTooLarge {
+            rows: 100,
+            cols: 100,
+            dim: 3,
+            bytes: 3 << 30,
+            limit: 1 << 30,
+        };
+        assert_eq!(
+            e.to_string(),
+            "a 100 x 100 map of dimension 3 needs 3221225472 bytes (3.00 GiB), more than the limit of 1073741824 bytes (1.00 GiB)"
+        );
+    }
+}
