@@ -21,10 +21,13 @@
 #![deny(missing_docs)]
 
 pub mod args;
+pub mod checkpoint;
 pub mod cli;
 pub mod commands;
 pub mod datasets;
 pub mod distributed;
+pub mod interrupt;
+pub mod memory;
 pub mod output;
 pub mod pictures;
 pub mod progress;
@@ -39,7 +42,8 @@ use clap::Parser;
 
 /// Parses `args` (the program name first), runs the subcommand and returns the process
 /// exit code: 0 on success, 1 on a run error (printed as one line with its causes), 2 on a
-/// command-line error (printed by the parser with the usage).
+/// command-line error (printed by the parser with the usage), 128 + the signal's number
+/// when SIGINT or SIGTERM stopped the run (130, 143; see [`interrupt`]).
 pub fn main_with_args<I, T>(args: I) -> ExitCode
 where
     I: IntoIterator<Item = T>,
@@ -58,7 +62,10 @@ where
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("somkit: error: {e:#}");
-            ExitCode::FAILURE
+            match e.downcast_ref::<interrupt::Interrupted>() {
+                Some(stop) => ExitCode::from(stop.signal.exit_code()),
+                None => ExitCode::FAILURE,
+            }
         }
     }
 }

@@ -1,7 +1,9 @@
 //! Writing results: atomic files, JSON, and the output folder.
 //!
 //! Every file is first written to a temporary file in its own folder and then renamed
-//! into place, so a reader (or a crash) never sees a half-written file.
+//! into place, so a reader (or a crash) never sees a half-written file. A SIGINT or SIGTERM
+//! that arrives during a write waits for it to finish ([`crate::interrupt::writing`]), so an
+//! interrupted run leaves neither a truncated file nor a temporary one.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -11,13 +13,18 @@ use serde::Serialize;
 
 /// Writes `bytes` to `path` atomically: a temporary sibling, synced, then renamed.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let _writing = crate::interrupt::writing();
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".somkit-")
-        .suffix(".tmp")
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".somkit-").suffix(".tmp");
+    // A result file is an ordinary file: read and write for all, less the umask (a
+    // temporary file alone would be private to its owner).
+    #[cfg(unix)]
+    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
+    let mut tmp = builder
         .tempfile_in(dir)
         .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
     tmp.write_all(bytes)
@@ -103,6 +110,8 @@ impl OutDir {
         mut draw: impl FnMut(&Path) -> somkit_viz::Result<()>,
     ) -> Result<String> {
         self.ensure()?;
+        // The picture library writes atomically too; hold off an interrupt meanwhile.
+        let _writing = crate::interrupt::writing();
         let png = format!("{stem}.png");
         draw(&self.path(&png)).with_context(|| format!("cannot draw {png}"))?;
         if self.svg {
@@ -126,6 +135,19 @@ mod tests {
         assert_eq!(std::fs::read(&path).unwrap(), b"two");
         let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
         assert_eq!(names.len(), 1);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn atomic_files_get_ordinary_permissions() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.txt");
+        write_atomic(&path, b"one").unwrap();
+        let plain = dir.path().join("plain.txt");
+        std::fs::write(&plain, b"two").unwrap();
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode(&path), mode(&plain), "as a file created the usual way");
     }
 
     #[test]

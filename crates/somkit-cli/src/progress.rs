@@ -124,7 +124,8 @@ impl Drop for Bar {
 }
 
 /// A training observer: moves a bar over all epochs of a run, which may be trained in
-/// several calls, and stops nothing.
+/// several calls, and stops the run after an epoch when SIGINT or SIGTERM asked it to
+/// ([`crate::interrupt::requested`]).
 #[derive(Debug)]
 pub struct TrainProgress<'a> {
     bar: &'a mut Bar,
@@ -146,6 +147,10 @@ impl Observer for TrainProgress<'_> {
 
     fn on_epoch(&mut self, report: &EpochReport) -> ControlFlow<()> {
         self.bar.epoch(report.epoch, report.epochs);
-        ControlFlow::Continue(())
+        if crate::interrupt::requested().is_some() {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
     }
 }

@@ -3,18 +3,20 @@
 //!
 //! The library resumes a run at any epoch with the same result as one call
 //! ([`somkit::Trainer::train_epochs`]), so training one epoch per call lets the quality be
-//! measured between epochs without counting it as training time.
+//! measured between epochs without counting it as training time, a run to be checkpointed
+//! and resumed between epochs, and SIGINT/SIGTERM to stop it after an epoch.
 
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use somkit::{Samples, Som, Trainer};
 
+use crate::interrupt::Signal;
 use crate::progress::{Bar, TrainProgress};
 
 /// The map's state after one epoch (epoch 0 is the initial map).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EpochRecord {
     /// Epochs completed.
     pub epoch: usize,
@@ -48,6 +50,34 @@ pub enum Measure {
     Ends,
 }
 
+/// Where a run starts: from scratch, or from a checkpoint's epoch and history.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Start {
+    /// Epochs already trained.
+    pub epoch: usize,
+    /// The records of those epochs (empty from scratch: epoch 0 is then measured).
+    pub history: Vec<EpochRecord>,
+    /// Seconds those epochs took.
+    pub train_seconds: f64,
+}
+
+/// The run after an epoch, as the after-epoch hook of [`train_from`] sees it.
+#[derive(Debug)]
+pub struct EpochState<'a> {
+    /// Epochs completed (from 1).
+    pub epoch: usize,
+    /// Epochs of the whole run.
+    pub epochs: usize,
+    /// The map.
+    pub som: &'a Som,
+    /// Every record so far.
+    pub history: &'a [EpochRecord],
+    /// Training seconds so far.
+    pub train_seconds: f64,
+    /// Whether a signal asked the run to stop after this epoch.
+    pub stopping: bool,
+}
+
 /// Trains `som` with `trainer` one epoch at a time, measuring it as asked and calling
 /// `after_epoch(epoch, som)` after every epoch (epoch counted from 1). The bar counts
 /// sample presentations over the whole run.
@@ -59,9 +89,29 @@ pub fn train_measured(
     bar: &mut Bar,
     mut after_epoch: impl FnMut(usize, &Som) -> Result<()>,
 ) -> Result<MeasuredRun> {
+    let (run, _) = train_from(trainer, som, samples, measure, bar, Start::default(), |s| {
+        after_epoch(s.epoch, s.som)
+    })?;
+    Ok(run)
+}
+
+/// Trains epochs `start.epoch..` of the run, as [`train_measured`], and calls
+/// `after_epoch` with the run's state after every epoch. When SIGINT or SIGTERM asked the
+/// run to stop ([`crate::interrupt::requested`], checked by the observer after every epoch)
+/// and epochs remain, it stops after the hook and returns the signal with what was done.
+pub fn train_from(
+    trainer: &Trainer,
+    som: &mut Som,
+    samples: &Samples,
+    measure: Measure,
+    bar: &mut Bar,
+    start: Start,
+    mut after_epoch: impl FnMut(&EpochState<'_>) -> Result<()>,
+) -> Result<(MeasuredRun, Option<Signal>)> {
     let epochs = trainer.config().epochs;
     let per_epoch = samples.len() as u64;
     bar.set_total(per_epoch * epochs as u64);
+    bar.set(per_epoch * start.epoch as u64);
     let radius = trainer
         .config()
         .radius
@@ -70,17 +120,20 @@ pub fn train_measured(
         somkit::Mode::Online => trainer.config().learning_rate.start(),
         somkit::Mode::Batch => 0.0,
     };
-    let mut history = vec![record(som, samples, 0, lr0, radius.start())?];
-    let mut seconds = 0.0;
-    for epoch in 0..epochs {
-        let start = Instant::now();
+    let mut history = start.history;
+    if history.is_empty() {
+        history.push(record(som, samples, 0, lr0, radius.start())?);
+    }
+    let mut seconds = start.train_seconds;
+    for epoch in start.epoch..epochs {
+        let clock = Instant::now();
         let report = {
             let mut observer = TrainProgress::new(bar, per_epoch * epoch as u64);
             trainer
                 .train_epochs(som, samples, epoch..epoch + 1, &mut observer)
                 .context("training failed")?
         };
-        seconds += start.elapsed().as_secs_f64();
+        seconds += clock.elapsed().as_secs_f64();
         let last = report.history.last().expect("one epoch was trained");
         if measure == Measure::EveryEpoch || epoch + 1 == epochs {
             history.push(record(
@@ -91,12 +144,31 @@ pub fn train_measured(
                 last.sigma,
             )?);
         }
-        after_epoch(epoch + 1, som)?;
+        let stopping = report.stopped && epoch + 1 < epochs;
+        after_epoch(&EpochState {
+            epoch: epoch + 1,
+            epochs,
+            som,
+            history: &history,
+            train_seconds: seconds,
+            stopping,
+        })?;
+        if stopping {
+            let signal = crate::interrupt::requested().unwrap_or(Signal::INT);
+            let run = MeasuredRun {
+                history,
+                train_seconds: seconds,
+            };
+            return Ok((run, Some(signal)));
+        }
     }
-    Ok(MeasuredRun {
-        history,
-        train_seconds: seconds,
-    })
+    Ok((
+        MeasuredRun {
+            history,
+            train_seconds: seconds,
+        },
+        None,
+    ))
 }
 
 fn record(som: &Som, samples: &Samples, epoch: usize, lr: f64, sigma: f64) -> Result<EpochRecord> {

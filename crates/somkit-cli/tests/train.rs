@@ -311,7 +311,6 @@ fn bad_settings_fail_before_any_work() {
     let out = dir.path().join("out");
     let input = data("colors/greys5.csv");
     let cases: &[(&[&str], &str)] = &[
-        (&["--rows", "0", "--cols", "3"], "--rows"),
         (&["--rows", "3", "--cols", "3", "--lr=-1"], "learning rate"),
         (&["--rows", "3", "--cols", "3", "--epochs", "0"], "epochs"),
         (&["--rows", "3", "--cols", "3", "--cutoff", "0"], "cutoff"),

@@ -2,6 +2,8 @@
 //! pictures (U-matrix, hit map, component planes; the map as colours for 3-D data; a
 //! codebook mosaic for image data).
 
+use std::collections::HashSet;
+
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde::Serialize;
@@ -12,11 +14,14 @@ use somkit::{
 };
 
 use crate::args::{Common, InputArgs, InputSpec};
+use crate::checkpoint;
+use crate::interrupt::{self, Interrupted};
+use crate::memory::{self, RunShape, TrainingMemory};
 use crate::output::{print_json, OutDir};
 use crate::pictures;
 use crate::progress::Progress;
 use crate::table::{num, Table};
-use crate::training::{train_measured, Measure};
+use crate::training::{train_from, Measure, Start};
 
 /// File name of the saved model.
 pub const MODEL_FILE: &str = "model.som";
@@ -28,10 +33,10 @@ pub struct TrainArgs {
     #[command(flatten)]
     pub input: InputArgs,
     /// Rows of the map.
-    #[arg(long, value_name = "R")]
+    #[arg(long, value_name = "R", allow_negative_numbers = true, value_parser = map_side)]
     pub rows: usize,
     /// Columns of the map.
-    #[arg(long, value_name = "C")]
+    #[arg(long, value_name = "C", allow_negative_numbers = true, value_parser = map_side)]
     pub cols: usize,
     /// Grid lattice.
     #[arg(long, value_enum, default_value_t = TopologyArg::Rect)]
@@ -43,7 +48,7 @@ pub struct TrainArgs {
     #[arg(long, value_enum, default_value_t = KernelArg::Gaussian)]
     pub neighbourhood: KernelArg,
     /// Neighbourhood cut-off, in multiples of sigma (none by default).
-    #[arg(long, value_name = "SIGMAS")]
+    #[arg(allow_negative_numbers = true, long, value_name = "SIGMAS")]
     pub cutoff: Option<f64>,
     /// Online (sample by sample) or batch (Kohonen's batch map) training.
     #[arg(long, value_enum, default_value_t = ModeArg::Online)]
@@ -52,26 +57,36 @@ pub struct TrainArgs {
     #[arg(long, default_value_t = 10, value_name = "E")]
     pub epochs: usize,
     /// Learning rate at the start (online training).
-    #[arg(long, default_value_t = 0.5, value_name = "A")]
+    #[arg(
+        allow_negative_numbers = true,
+        long,
+        default_value_t = 0.5,
+        value_name = "A"
+    )]
     pub lr: f64,
     /// How the learning rate changes.
     #[arg(long, value_enum, default_value_t = ScheduleArg::Linear)]
     pub lr_schedule: ScheduleArg,
     /// Learning rate at the end (linear schedule).
-    #[arg(long, default_value_t = 0.01, value_name = "A")]
+    #[arg(
+        allow_negative_numbers = true,
+        long,
+        default_value_t = 0.01,
+        value_name = "A"
+    )]
     pub lr_end: f64,
     /// Time constant of an exponential or inverse learning-rate schedule, as a fraction of
     /// the run.
     #[arg(long, default_value_t = 0.5, value_name = "FRACTION")]
     pub lr_tau: f64,
     /// Neighbourhood radius sigma at the start (default: half the larger side of the map).
-    #[arg(long, value_name = "S")]
+    #[arg(allow_negative_numbers = true, long, value_name = "S")]
     pub sigma: Option<f64>,
     /// How sigma changes.
     #[arg(long, value_enum, default_value_t = ScheduleArg::Linear)]
     pub sigma_schedule: ScheduleArg,
     /// Sigma at the end (linear schedule; default 1, or the start value if smaller).
-    #[arg(long, value_name = "S")]
+    #[arg(allow_negative_numbers = true, long, value_name = "S")]
     pub sigma_end: Option<f64>,
     /// Time constant of an exponential or inverse sigma schedule, as a fraction of the run.
     #[arg(long, default_value_t = 0.5, value_name = "FRACTION")]
@@ -104,6 +119,18 @@ pub struct TrainArgs {
     /// needs a build with the `mpi` feature). Each process reads only its slice of the rows.
     #[arg(long)]
     pub distributed: bool,
+    /// Save a checkpoint (`checkpoint.som` and `checkpoint.json` in the output folder) every
+    /// N epochs, and when SIGINT or SIGTERM stops the run.
+    #[arg(long, value_name = "N")]
+    pub checkpoint_every: Option<usize>,
+    /// Go on from the checkpoint in the output folder; the settings and the data must be
+    /// those of the run that made it. The result is the uninterrupted run's, bit for bit.
+    #[arg(long)]
+    pub resume: bool,
+    /// Refuse a map whose training needs more memory than this, such as 8G or 512M
+    /// (default: the memory the system reports available).
+    #[arg(long, value_name = "SIZE", value_parser = memory_size)]
+    pub memory_limit: Option<u128>,
     /// Common flags.
     #[command(flatten)]
     pub common: Common,
@@ -279,6 +306,8 @@ pub struct TrainPlan {
     pub measure: Measure,
     /// Whether to draw.
     pub pictures: bool,
+    /// Epochs between checkpoints, if checkpointing.
+    pub checkpoint_every: Option<usize>,
 }
 
 impl TrainArgs {
@@ -287,6 +316,12 @@ impl TrainArgs {
         let input = self.input.spec()?;
         if self.rows == 0 || self.cols == 0 {
             bail!("--rows and --cols must be at least 1");
+        }
+        if self.checkpoint_every == Some(0) {
+            bail!("--checkpoint-every must be at least 1");
+        }
+        if self.distributed && (self.resume || self.checkpoint_every.is_some()) {
+            bail!("--checkpoint-every and --resume do not work with --distributed");
         }
         let topology = match self.topology {
             TopologyArg::Rect => somkit::Topology::Rectangular,
@@ -383,8 +418,23 @@ impl TrainArgs {
                 Measure::EveryEpoch
             },
             pictures: !self.no_pictures,
+            checkpoint_every: self.checkpoint_every,
         })
     }
+}
+
+/// Parses a map side: a whole number of at least 1.
+fn map_side(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<i128>() {
+        Ok(n) if n >= 1 => usize::try_from(n).map_err(|_| format!("{n} is too large")),
+        Ok(_) => Err("must be at least 1".to_string()),
+        Err(_) => Err("must be a whole number of at least 1".to_string()),
+    }
+}
+
+/// Parses `--memory-limit`.
+fn memory_size(text: &str) -> Result<u128, String> {
+    memory::parse_size(text).map_err(|e| e.to_string())
 }
 
 /// Parses `HxW` (for example `28x28`).
@@ -413,6 +463,25 @@ impl TrainPlan {
     }
 }
 
+/// What a checkpoint must share with the run that resumes it: the version, the grid, the
+/// checked training settings, the initialisation, the distance, whether every epoch is
+/// measured, and a fingerprint of the data.
+fn run_settings(
+    plan: &TrainPlan,
+    trainer: &Trainer,
+    data: &somkit_io::Dataset,
+) -> serde_json::Value {
+    json!({
+        "somkit": env!("CARGO_PKG_VERSION"),
+        "grid": plan.grid,
+        "training": trainer.config(),
+        "init": plan.init,
+        "distance": plan.distance,
+        "every_epoch_measured": plan.measure == Measure::EveryEpoch,
+        "data": checkpoint::data_fingerprint(data.values(), data.dim(), data.labels()),
+    })
+}
+
 /// Runs `somkit train`.
 pub fn run(args: TrainArgs) -> Result<()> {
     if args.distributed {
@@ -437,20 +506,78 @@ pub fn run(args: TrainArgs) -> Result<()> {
         }
     }
     let trainer = plan.trainer(samples.len())?;
-    let mut som = Som::initialised(plan.grid, &samples, &plan.init, args.common.seed)
-        .context("cannot initialise the map")?
-        .with_distance(plan.distance);
-    let mut bar = progress.bar(0, "training");
-    let run = train_measured(
-        &trainer,
-        &mut som,
-        &samples,
-        plan.measure,
-        &mut bar,
-        |_, _| Ok(()),
-    )?;
-    bar.finish();
     let labels = data.labels();
+    // Refuse a map that does not fit before anything large is allocated.
+    let shape = RunShape {
+        grid: plan.grid,
+        dim: samples.dim(),
+        samples: samples.len(),
+        mode: plan.config.mode,
+        init: &plan.init,
+        missing: samples.has_missing(),
+        classes: labels.map_or(0, |l| l.iter().collect::<HashSet<_>>().len()),
+        pictures: plan.pictures,
+    };
+    let limit = memory::limit(args.memory_limit);
+    TrainingMemory::estimate(&shape)
+        .check(&shape, limit)
+        .with_context(|| match args.memory_limit {
+            Some(_) => "not enough memory for this map (the limit is --memory-limit)",
+            None => "not enough memory for this map (the limit is the available memory; see --memory-limit)",
+        })?;
+    let settings = (plan.checkpoint_every.is_some() || args.resume)
+        .then(|| run_settings(&plan, &trainer, &data));
+    let (mut som, start) = match &settings {
+        Some(settings) if args.resume => checkpoint::resume(&plan.out, settings)?,
+        _ => {
+            let som = Som::initialised_with_limit(
+                plan.grid,
+                &samples,
+                &plan.init,
+                args.common.seed,
+                limit,
+            )
+            .context("cannot initialise the map")?
+            .with_distance(plan.distance);
+            (som, Start::default())
+        }
+    };
+    let mut bar = progress.bar(0, "training");
+    let mut done = start.epoch;
+    let (run, stopped) = {
+        let _cooperating = interrupt::cooperate();
+        train_from(
+            &trainer,
+            &mut som,
+            &samples,
+            plan.measure,
+            &mut bar,
+            start,
+            |state| {
+                done = state.epoch;
+                match (plan.checkpoint_every, &settings) {
+                    (Some(every), Some(settings)) if state.epoch % every == 0 || state.stopping => {
+                        checkpoint::save(&plan.out, settings, state)
+                    }
+                    _ => Ok(()),
+                }
+            },
+        )?
+    };
+    bar.finish();
+    if let Some(signal) = stopped {
+        let epochs = trainer.config().epochs;
+        let detail = match plan.checkpoint_every {
+            Some(_) => format!(
+                "after epoch {done} of {epochs}: no results written; the checkpoint of epoch {done} is in {}: train again with --resume to go on",
+                plan.out.root().display()
+            ),
+            None => format!(
+                "after epoch {done} of {epochs}: no results written (--checkpoint-every N makes a run resumable)"
+            ),
+        };
+        return Err(Interrupted { signal, detail }.into());
+    }
     if let Some(labels) = labels {
         som.vote_labels(&samples, labels)
             .context("cannot count the labels")?;
@@ -461,7 +588,7 @@ pub fn run(args: TrainArgs) -> Result<()> {
     let out = &plan.out;
     let mut files = Vec::new();
     out.ensure()?;
-    som.save(out.path(MODEL_FILE))
+    out.write(MODEL_FILE, &som.to_bytes())
         .with_context(|| format!("cannot save the model in {}", out.root().display()))?;
     files.push(MODEL_FILE.to_string());
     if plan.pictures {
