@@ -42,8 +42,8 @@ fuzz_target!(|input: &[u8]| {
         assert_eq!(hits.iter().sum::<u64>(), units as u64);
         let _ = som.quantization_error(&samples);
         let _ = som.topographic_error(&samples);
-        if som.labels().is_some() {
-            let classes = som.classify(&samples).expect("classify with labels");
+        // Without any vote (all counts zero) classifying is an error, not a panic.
+        if let Ok(classes) = som.classify(&samples) {
             assert_eq!(classes.len(), units);
         }
     }
