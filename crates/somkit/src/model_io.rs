@@ -98,6 +98,7 @@ impl Som {
                 supported: FORMAT_VERSION,
             });
         }
+        check_length(bytes)?;
         let (body, tail) = bytes.split_at(bytes.len() - 4);
         let stored = u32::from_le_bytes(tail.try_into().expect("4 bytes"));
         let computed = crc32fast::hash(body);
@@ -166,6 +167,33 @@ impl Som {
     }
 }
 
+/// Tells a truncated file from a corrupted one before the checksum is compared: the header
+/// length, and the header itself when it can be read, say how long the file must be.
+/// Nothing read here is trusted further; the checksum and the checks after it decide.
+fn check_length(bytes: &[u8]) -> Result<()> {
+    let truncated = |needed: u128| {
+        SomError::MalformedModel(format!(
+            "truncated (or its header is corrupted): the file has {} bytes, its header describes {needed}",
+            bytes.len()
+        ))
+    };
+    let header_len = u32::from_le_bytes(bytes[12..16].try_into().expect("4 bytes")) as u128;
+    let after_header = 16 + header_len;
+    if after_header + 4 > bytes.len() as u128 {
+        return Err(truncated(after_header + 4));
+    }
+    let text = &bytes[16..after_header as usize];
+    if let Ok(header) = serde_json::from_slice::<Header>(text) {
+        let units = header.grid.rows() as u128 * header.grid.cols() as u128;
+        let classes = header.classes.as_ref().map_or(0, |c| c.len()) as u128;
+        let needed = after_header + units * header.dim as u128 * 4 + units * classes * 8 + 4;
+        if needed > bytes.len() as u128 {
+            return Err(truncated(needed));
+        }
+    }
+    Ok(())
+}
+
 /// Writes `bytes` to a temporary sibling of `path`, syncs it and renames it into place.
 fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
     let io = |e: std::io::Error| SomError::Io(format!("{}: {e}", path.display()));
@@ -225,6 +253,17 @@ mod tests {
                 let mut b = bytes.clone();
                 b[i] ^= 1 << bit;
                 assert!(Som::from_bytes(&b).is_err(), "flip byte {i} bit {bit}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_truncated_file_is_called_truncated() {
+        let bytes = labelled_som().to_bytes();
+        for cut in [20, 30, bytes.len() / 2, bytes.len() - 1] {
+            match Som::from_bytes(&bytes[..cut]).unwrap_err() {
+                SomError::MalformedModel(m) => assert!(m.starts_with("truncated"), "{cut}: {m}"),
+                e => panic!("{cut}: {e}"),
             }
         }
     }
