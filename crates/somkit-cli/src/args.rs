@@ -99,6 +99,8 @@ pub struct InputSpec {
     pub allow_missing: bool,
     /// Whether labels were asked for.
     pub wants_labels: bool,
+    /// What `--header` said.
+    pub header: HeaderArg,
 }
 
 impl InputArgs {
@@ -150,6 +152,7 @@ impl InputArgs {
             label_file: self.label_file.clone(),
             allow_missing: self.allow_missing,
             wants_labels: self.labels.is_some() || self.label_file.is_some(),
+            header: self.header,
         })
     }
 }
@@ -166,9 +169,12 @@ impl InputSpec {
         let data = match loaded {
             Ok(d) => d,
             Err(e) => {
+                let first_line = matches!(e.kind(), LoadErrorKind::NotANumber { line: 1, .. });
                 let text_column =
                     matches!(e.kind(), LoadErrorKind::NotANumber { .. }) && !self.wants_labels;
-                let hint = if text_column {
+                let hint = if first_line && self.header == HeaderArg::No {
+                    " (line 1 looks like a header: give --header yes, or leave out --header no)"
+                } else if text_column {
                     " (a text column? name it with --labels COL)"
                 } else {
                     ""
@@ -181,15 +187,15 @@ impl InputSpec {
         } else {
             somkit::Samples::new(data.values(), data.dim())
         };
-        samples.with_context(|| {
-            let hint = if self.allow_missing {
-                ""
-            } else {
-                " (give --allow-missing to treat NaN as missing)"
-            };
-            format!("bad values in {}{hint}", self.path.display())
-        })?;
-        Ok(data)
+        match samples {
+            Ok(_) => Ok(data),
+            Err(somkit::SomError::MissingValue { row, col }) => bail!(
+                "bad values in {}: sample {row}, feature {col} (both counted from 0) is NaN, a missing value; give --allow-missing to train with missing values",
+                self.path.display()
+            ),
+            Err(e) => Err(anyhow::Error::new(e)
+                .context(format!("bad values in {}", self.path.display()))),
+        }
     }
 }
 
