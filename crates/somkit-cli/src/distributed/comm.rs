@@ -99,7 +99,7 @@ impl Comm {
     /// Rank 0's result, on every rank: `Ok` with rank 0's buffer of `len` elements, or an
     /// error (rank 0's own there, "rank 0 could not `what`" elsewhere). Only rank 0's
     /// `local` is used.
-    pub fn from_root<T: Equivalence + Copy + Default>(
+    pub fn root_result<T: Equivalence + Copy + Default>(
         &self,
         local: Result<Vec<T>>,
         len: usize,
@@ -287,7 +287,7 @@ pub fn tree_partners(rank: usize, size: usize) -> (Vec<usize>, Option<usize>) {
     let mut children = Vec::new();
     let mut step = 1;
     while step < size {
-        if rank % (2 * step) == 0 {
+        if rank.is_multiple_of(2 * step) {
             if rank + step < size {
                 children.push(rank + step);
             }

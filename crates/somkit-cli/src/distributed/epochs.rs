@@ -79,7 +79,7 @@ impl Run<'_> {
             // A failed update on rank 0 stops every rank here, cleanly.
             let codebook = self
                 .comm
-                .from_root(update, grid.len() * dim, "update the map")?;
+                .root_result(update, grid.len() * dim, "update the map")?;
             if !self.comm.is_root() {
                 *som = rebuilt(grid, dim, codebook, distance)?;
             }

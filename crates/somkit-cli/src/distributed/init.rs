@@ -52,7 +52,7 @@ pub fn codebook(
             } else {
                 Ok(Vec::new())
             };
-            comm.from_root(computed, len, "initialise the map")
+            comm.root_result(computed, len, "initialise the map")
         }
         Init::Samples => drawn_samples(comm, grid, local, seed, layout),
         _ => {
@@ -63,7 +63,7 @@ pub fn codebook(
             } else {
                 Ok(Vec::new())
             };
-            comm.from_root(computed, len, "initialise the map")
+            comm.root_result(computed, len, "initialise the map")
         }
     }
 }
@@ -112,7 +112,7 @@ fn drawn_samples(
     } else {
         Ok(Vec::new())
     };
-    let picks = comm.from_root(picks, units, "draw the initial samples")?;
+    let picks = comm.root_result(picks, units, "draw the initial samples")?;
     let means = if layout.missing {
         feature_means(comm, local)
     } else {

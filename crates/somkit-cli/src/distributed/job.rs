@@ -175,7 +175,7 @@ fn job(args: &TrainArgs, comm: &Comm) -> Result<()> {
         }
         None => Ok(()),
     };
-    comm.from_root(written.map(|_| Vec::<u8>::new()), 0, "write the results")?;
+    comm.root_result(written.map(|_| Vec::<u8>::new()), 0, "write the results")?;
     Ok(())
 }
 
