@@ -60,3 +60,34 @@ pub fn run(_args: TrainArgs) -> Result<()> {
         "this somkit was built without MPI: rebuild it with `cargo build --release -p somkit-cli --features mpi` (needs an MPI library, e.g. libopenmpi-dev, and libclang) and start it with mpirun"
     )
 }
+
+#[cfg(all(test, not(feature = "mpi")))]
+mod tests {
+    use clap::Parser;
+
+    use crate::cli::{Cli, Command};
+
+    #[test]
+    fn without_the_feature_the_flag_says_how_to_get_it() {
+        let cli = Cli::try_parse_from([
+            "somkit",
+            "train",
+            "--input",
+            "data.npy",
+            "--rows",
+            "2",
+            "--cols",
+            "2",
+            "--mode",
+            "batch",
+            "--distributed",
+        ])
+        .unwrap();
+        let Command::Train(args) = cli.command else {
+            panic!("a train command");
+        };
+        assert!(args.distributed);
+        let e = super::run(args).unwrap_err().to_string();
+        assert!(e.contains("--features mpi"), "{e}");
+    }
+}
