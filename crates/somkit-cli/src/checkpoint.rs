@@ -1,11 +1,17 @@
 //! Checkpoints of `somkit train`: the map after an epoch and the state needed to go on.
 //!
-//! A checkpoint is two files in the output folder, each written atomically and the pair
-//! under one [`crate::interrupt::writing`] guard, so a signal never separates them:
+//! A checkpoint is two files in the output folder:
 //!
 //! * `checkpoint.som`, the map in the model format (checksummed, bit-exact weights);
 //! * `checkpoint.json`, the epochs done, the run's settings and their fingerprint, the
 //!   CRC-32 of `checkpoint.som`, the quality records and the training seconds so far.
+//!
+//! Each file is written atomically, and the pair under one [`crate::interrupt::writing`]
+//! guard, so SIGINT or SIGTERM never separates them. Even SIGKILL cannot leave a pair that
+//! does not match: the new map is first written complete as `checkpoint.som.next`, then the
+//! state that names its CRC-32, and only then is the map renamed to `checkpoint.som`.
+//! Killed before the state is renamed, the old pair stands; killed after, resuming finds
+//! the map the state names in `checkpoint.som.next`.
 //!
 //! Every random choice of training is seeded by (seed, epoch), so training the remaining
 //! epochs from the checkpoint's map gives a model file byte for byte equal to the one an
@@ -25,6 +31,8 @@ use crate::training::{EpochRecord, EpochState, Start};
 
 /// File name of the checkpoint's map.
 pub const CHECKPOINT_MODEL: &str = "checkpoint.som";
+/// The checkpoint's next map, before its state is written.
+pub const CHECKPOINT_NEXT: &str = "checkpoint.som.next";
 /// File name of the checkpoint's state.
 pub const CHECKPOINT_STATE: &str = "checkpoint.json";
 /// Version of the state file's layout.
@@ -100,9 +108,11 @@ pub fn save(out: &OutDir, settings: &Value, state: &EpochState<'_>) -> Result<()
         history: state.history.to_vec(),
     };
     let _both = crate::interrupt::writing();
-    out.write(CHECKPOINT_MODEL, &bytes)
+    out.write(CHECKPOINT_NEXT, &bytes)
         .context("cannot write the checkpoint")?;
     out.write_json(CHECKPOINT_STATE, &saved)
+        .context("cannot write the checkpoint")?;
+    std::fs::rename(out.path(CHECKPOINT_NEXT), out.path(CHECKPOINT_MODEL))
         .context("cannot write the checkpoint")?;
     Ok(())
 }
@@ -128,12 +138,17 @@ pub fn resume(out: &OutDir, settings: &Value) -> Result<(Som, Start)> {
         );
     }
     let model_path = out.path(CHECKPOINT_MODEL);
-    let bytes = std::fs::read(&model_path).with_context(|| {
-        format!(
-            "cannot resume: cannot read {} beside {CHECKPOINT_STATE}",
-            model_path.display()
-        )
-    })?;
+    // A run killed between writing the state and renaming its map left the map as `.next`.
+    let next = std::fs::read(out.path(CHECKPOINT_NEXT)).ok();
+    let bytes = match next {
+        Some(b) if crc32fast::hash(&b) == state.model_crc32 => b,
+        _ => std::fs::read(&model_path).with_context(|| {
+            format!(
+                "cannot resume: cannot read {} beside {CHECKPOINT_STATE}",
+                model_path.display()
+            )
+        })?,
+    };
     if crc32fast::hash(&bytes) != state.model_crc32 {
         bail!(
             "cannot resume: {} does not match {} (its CRC-32 differs from the one recorded)",
