@@ -1,13 +1,14 @@
 //! One distributed `somkit train` run, from MPI's start to its end.
 
 use std::collections::hash_map::DefaultHasher;
+use std::collections::HashSet;
 use std::hash::{Hash, Hasher};
 use std::io::Write;
 
 use anyhow::{bail, Context, Result};
 use mpi::Threading;
 use serde_json::json;
-use somkit::{Quality, Samples};
+use somkit::{Init, Quality, Samples};
 use somkit_io::Dataset;
 
 use super::comm::Comm;
@@ -16,6 +17,7 @@ use super::init::{self, Layout};
 use super::results::{self, Summary};
 use super::slice;
 use crate::commands::train::{InitArg, ModeArg, TrainArgs, TrainPlan};
+use crate::memory::{self, RunShape, TrainingMemory};
 use crate::progress::Progress;
 use crate::training::MeasuredRun;
 
@@ -105,6 +107,7 @@ fn job(args: &TrainArgs, comm: &Comm) -> Result<()> {
             let data = slice::load(&plan.input, range.clone())?;
             let samples = samples_of(&data, plan.input.allow_missing)?;
             check_image(&plan, data.dim())?;
+            check_memory(args, &plan, &samples, data.labels(), rows, comm.is_root())?;
             let trainer = plan.trainer(rows)?;
             let facts = vec![
                 data.dim() as u64,
@@ -124,6 +127,12 @@ fn job(args: &TrainArgs, comm: &Comm) -> Result<()> {
         }
     }
     let per_component = shapes.iter().any(|s| s[1] != 0);
+    if ranks > 1 && plan.init == Init::Pca {
+        progress.note(format!(
+            "note: --init pca uses the principal components of rank 0's rows 0..{} only; --init samples or uniform start from the single-process map",
+            slice::slice(rows, ranks, 0).end
+        ));
+    }
     let samples = samples_of(&data, plan.input.allow_missing)?;
 
     // 3. The same initial map everywhere.
@@ -219,6 +228,42 @@ fn check_image(plan: &TrainPlan, dim: usize) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Refuses, before anything large is allocated, a map whose training would not fit in
+/// this rank's memory: the single-process estimate for this rank's rows, plus the second
+/// sum buffer of the tree and the codebook's broadcast copy (and, on rank 0, the `samples`
+/// draw over all rows).
+fn check_memory(
+    args: &TrainArgs,
+    plan: &TrainPlan,
+    samples: &Samples,
+    labels: Option<&[String]>,
+    rows: usize,
+    root: bool,
+) -> Result<()> {
+    let shape = RunShape {
+        grid: plan.grid,
+        dim: samples.dim(),
+        samples: samples.len(),
+        mode: plan.config.mode,
+        init: &plan.init,
+        missing: samples.has_missing(),
+        classes: labels.map_or(0, |l| l.iter().collect::<HashSet<_>>().len()),
+        pictures: plan.pictures && root,
+    };
+    let mut need = TrainingMemory::estimate(&shape);
+    let (k, d) = (plan.grid.len() as u128, samples.dim() as u128);
+    let c = if samples.has_missing() { d } else { 1 };
+    need.epoch += 8 * k * (d + c) + 4 * k * d;
+    if root && plan.init == Init::Samples {
+        need.init += 16 * rows as u128;
+    }
+    need.check(&shape, memory::limit(args.memory_limit))
+        .with_context(|| match args.memory_limit {
+            Some(_) => "not enough memory for this map (the limit is --memory-limit)",
+            None => "not enough memory for this map (the limit is the available memory; see --memory-limit)",
+        })
 }
 
 /// A hash of every setting that must be the same on every rank (not the input's path,
