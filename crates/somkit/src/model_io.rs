@@ -124,14 +124,15 @@ impl Som {
         let payload = &rest[header_len..];
         let values = (grid.len() as u128) * header.dim as u128;
         let classes = header.classes.as_ref().map_or(0, |c| c.len()) as u128;
-        let expected = values * 4 + grid.len() as u128 * classes * 8;
-        if expected != payload.len() as u128 {
+        let expected = data_bytes(grid.len() as u128, header.dim, classes);
+        if expected != Some(payload.len() as u128) {
             return Err(malformed(format!(
-                "a {} x {} map of dimension {} with {} label classes needs {expected} data bytes, found {}",
+                "a {} x {} map of dimension {} with {} label classes needs {} data bytes, found {}",
                 grid.rows(),
                 grid.cols(),
                 header.dim,
                 classes,
+                size_text(expected),
                 payload.len()
             )));
         }
@@ -171,27 +172,42 @@ impl Som {
 /// length, and the header itself when it can be read, say how long the file must be.
 /// Nothing read here is trusted further; the checksum and the checks after it decide.
 fn check_length(bytes: &[u8]) -> Result<()> {
-    let truncated = |needed: u128| {
+    let truncated = |needed: Option<u128>| {
         SomError::MalformedModel(format!(
-            "truncated (or its header is corrupted): the file has {} bytes, its header describes {needed}",
-            bytes.len()
+            "truncated (or its header is corrupted): the file has {} bytes, its header describes {}",
+            bytes.len(),
+            size_text(needed)
         ))
     };
     let header_len = u32::from_le_bytes(bytes[12..16].try_into().expect("4 bytes")) as u128;
     let after_header = 16 + header_len;
     if after_header + 4 > bytes.len() as u128 {
-        return Err(truncated(after_header + 4));
+        return Err(truncated(Some(after_header + 4)));
     }
     let text = &bytes[16..after_header as usize];
     if let Ok(header) = serde_json::from_slice::<Header>(text) {
         let units = header.grid.rows() as u128 * header.grid.cols() as u128;
         let classes = header.classes.as_ref().map_or(0, |c| c.len()) as u128;
-        let needed = after_header + units * header.dim as u128 * 4 + units * classes * 8 + 4;
-        if needed > bytes.len() as u128 {
+        let needed =
+            data_bytes(units, header.dim, classes).and_then(|n| n.checked_add(after_header + 4));
+        if needed.is_none_or(|n| n > bytes.len() as u128) {
             return Err(truncated(needed));
         }
     }
     Ok(())
+}
+
+/// Bytes of codebook and label votes for `units` units of dimension `dim` with `classes`
+/// label classes, or `None` when that overflows (a header's numbers are up to 2^64 each).
+fn data_bytes(units: u128, dim: usize, classes: u128) -> Option<u128> {
+    let weights = units.checked_mul(dim as u128)?.checked_mul(4)?;
+    let votes = units.checked_mul(classes)?.checked_mul(8)?;
+    weights.checked_add(votes)
+}
+
+/// A byte count for a message; `None` stands for one beyond `u128`.
+fn size_text(bytes: Option<u128>) -> String {
+    bytes.map_or_else(|| "more than 2^128".into(), |n| n.to_string())
 }
 
 /// Writes `bytes` to a temporary sibling of `path`, syncs it and renames it into place.
@@ -264,6 +280,40 @@ mod tests {
             match Som::from_bytes(&bytes[..cut]).unwrap_err() {
                 SomError::MalformedModel(m) => assert!(m.starts_with("truncated"), "{cut}: {m}"),
                 e => panic!("{cut}: {e}"),
+            }
+        }
+    }
+
+    /// A header's grid and dimension are each up to 2^64: the truncation check multiplied
+    /// them in `u128` unchecked, and a header with all three near 2^64 (or a huge map
+    /// with two label classes) overflowed it, a panic with overflow checks on. Seen when
+    /// the loader changed, confirmed with the `model` fuzz target (the input is among its
+    /// seeds).
+    #[test]
+    fn regression_model_header_size_overflow() {
+        let file = |rows: u64, cols: u64, dim: u64, classes: &str| {
+            let json = format!(
+                r#"{{"grid":{{"rows":{rows},"cols":{cols},"topology":"Rectangular","toroidal":false}},"dim":{dim},"distance":"Euclidean","classes":{classes}}}"#
+            );
+            let mut b = MAGIC.to_vec();
+            b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+            b.extend_from_slice(&(json.len() as u32).to_le_bytes());
+            b.extend_from_slice(json.as_bytes());
+            b.extend_from_slice(&[0; 8]);
+            let crc = crc32fast::hash(&b);
+            b.extend_from_slice(&crc.to_le_bytes());
+            b
+        };
+        for bytes in [
+            file(u64::MAX, u64::MAX, u64::MAX, "null"),
+            file(1 << 63, 1 << 62, 1, r#"["a","b"]"#),
+        ] {
+            match Som::from_bytes(&bytes).unwrap_err() {
+                SomError::MalformedModel(m) => {
+                    assert!(m.starts_with("truncated"), "{m}");
+                    assert!(m.ends_with("its header describes more than 2^128"), "{m}");
+                }
+                e => panic!("{e}"),
             }
         }
     }
