@@ -13,6 +13,10 @@
 //! | saving | the model file's bytes 4·K·D + 8·K·classes |
 //! | pictures | at most 256 MiB (a picture has at most 50 million pixels) |
 //!
+//! and 64 MiB for the program itself. Measured peaks (resident set) stay below the
+//! estimate: 1.46 GiB for an estimate of 1.88 GiB (batch, 400 x 400 units of dimension
+//! 784), 5.85 GiB for 5.90 GiB (online, 1000 x 1000 x 784); see `docs/limits.md`.
+//!
 //! The limit is `--memory-limit`, else the memory the system reports as available
 //! (`MemAvailable` in `/proc/meminfo`) when the check runs, else 16 GiB.
 
@@ -20,6 +24,9 @@ use std::path::Path;
 
 use anyhow::{bail, Result};
 use somkit::{Grid, Init, Mode, SomError};
+
+/// The program itself, its threads' stacks and its small buffers (bytes).
+pub const BASE_BYTES: u128 = 64 << 20;
 
 /// Memory the pictures may take (bytes).
 pub const PICTURE_BYTES: u128 = 256 << 20;
@@ -95,9 +102,9 @@ impl TrainingMemory {
         }
     }
 
-    /// The peak: the codebook and the largest phase.
+    /// The peak: the program, the codebook and the largest phase.
     pub fn total(&self) -> u128 {
-        self.codebook + self.init.max(self.epoch).max(self.save).max(self.pictures)
+        BASE_BYTES + self.codebook + self.init.max(self.epoch).max(self.save).max(self.pictures)
     }
 
     /// Refuses the run when its peak exceeds `limit` bytes, with the library's

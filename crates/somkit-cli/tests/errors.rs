@@ -259,7 +259,7 @@ fn cases() -> Vec<Case> {
             fixture: good_csv,
             args: &["train", "--input", "good.csv", "--rows", "100000", "--cols", "100000", "--memory-limit", "8G", "--out", "out"],
             code: 1,
-            message: "somkit: error: not enough memory for this map (the limit is --memory-limit): a 100000 x 100000 map of dimension 3 needs 360000800075 bytes (335 GiB), more than the limit of 8589934592 bytes (8.00 GiB)",
+            message: "somkit: error: not enough memory for this map (the limit is --memory-limit): a 100000 x 100000 map of dimension 3 needs 360067908939 bytes (335 GiB), more than the limit of 8589934592 bytes (8.00 GiB)",
         },
         Case {
             test: "batch_buffers_too_large_for_memory",
@@ -267,7 +267,7 @@ fn cases() -> Vec<Case> {
             fixture: good_csv,
             args: &["train", "--input", "good.csv", "--rows", "2000", "--cols", "2000", "--mode", "batch", "--no-pictures", "--memory-limit", "256M", "--out", "out"],
             code: 1,
-            message: "somkit: error: not enough memory for this map (the limit is --memory-limit): a 2000 x 2000 map of dimension 3 needs 352000048 bytes (336 MiB), more than the limit of 268435456 bytes (256 MiB)",
+            message: "somkit: error: not enough memory for this map (the limit is --memory-limit): a 2000 x 2000 map of dimension 3 needs 419108912 bytes (400 MiB), more than the limit of 268435456 bytes (256 MiB)",
         },
         Case {
             test: "an_enumeration_over_the_limit",
