@@ -162,6 +162,11 @@ pub fn parse_size(text: &str) -> Result<u128> {
     Ok((value * scale as f64).round() as u128)
 }
 
+/// [`parse_size`] for a command-line flag.
+pub fn parse_size_arg(text: &str) -> Result<u128, String> {
+    parse_size(text).map_err(|e| e.to_string())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

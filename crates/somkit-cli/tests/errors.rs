@@ -270,6 +270,14 @@ fn cases() -> Vec<Case> {
             message: "somkit: error: not enough memory for this map (the limit is --memory-limit): a 2000 x 2000 map of dimension 3 needs 419108912 bytes (400 MiB), more than the limit of 268435456 bytes (256 MiB)",
         },
         Case {
+            test: "an_exact_assignment_too_large_for_memory",
+            input: "an exact assignment too large for memory (100,000 robots and targets: an 80 GB cost matrix)",
+            fixture: |_| {},
+            args: &["assign", "--random", "100000", "100000", "--method", "exact", "--memory-limit", "8G", "--out", "out"],
+            code: 1,
+            message: "somkit: error: not enough memory for the exact solver (the limit is --memory-limit): a 100000 x 100000 cost matrix needs 80073508864 bytes (74.6 GiB), more than the limit of 8589934592 bytes (8.00 GiB)",
+        },
+        Case {
             test: "an_enumeration_over_the_limit",
             input: "enumeration larger than the limit (6 robots, 6 targets: 720 arrangements; limit 100)",
             fixture: |_| {},
@@ -421,6 +429,7 @@ case_tests! {
     a_negative_learning_rate
     a_map_too_large_for_memory
     batch_buffers_too_large_for_memory
+    an_exact_assignment_too_large_for_memory
     an_enumeration_over_the_limit
     a_missing_input_file
     data_of_another_dimension_than_the_model

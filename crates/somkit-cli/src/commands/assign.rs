@@ -29,6 +29,10 @@ pub struct AssignArgs {
     /// SOM settings.
     #[command(flatten)]
     pub som: SomArgs,
+    /// Refuse an exact solve whose cost matrix needs more memory than this, such as 8G
+    /// (default: the memory the system reports available).
+    #[arg(long, value_name = "SIZE", value_parser = crate::memory::parse_size_arg)]
+    pub memory_limit: Option<u128>,
     /// Common flags.
     #[command(flatten)]
     pub common: Common,
@@ -168,6 +172,26 @@ pub fn draw(out: &OutDir, stem: &str, inst: &Instance, s: &Solved, title: &str) 
     })
 }
 
+/// Refuses an exact solve for `robots` robots whose K x K cost matrix (f64) would not fit
+/// in memory, before it is built.
+pub fn check_exact_memory(robots: usize, flag: Option<u128>) -> Result<()> {
+    let k = robots as u128;
+    let bytes = crate::memory::BASE_BYTES + 8 * k * k + 64 * k;
+    let limit = crate::memory::limit(flag);
+    if bytes > limit {
+        let source = match flag {
+            Some(_) => "the limit is --memory-limit",
+            None => "the limit is the available memory; see --memory-limit",
+        };
+        anyhow::bail!(
+            "not enough memory for the exact solver ({source}): a {k} x {k} cost matrix needs {bytes} bytes ({}), more than the limit of {limit} bytes ({})",
+            somkit::error::human_bytes(bytes),
+            somkit::error::human_bytes(limit)
+        );
+    }
+    Ok(())
+}
+
 /// Runs `somkit assign`.
 pub fn run(args: AssignArgs) -> Result<()> {
     let params = args.som.params(args.common.seed)?;
@@ -176,6 +200,9 @@ pub fn run(args: AssignArgs) -> Result<()> {
         .context("the instance cannot be solved with one target per robot")?;
     let som = KNeuronSom::new(params)?;
     let progress = Progress::new(args.common.quiet);
+    if args.method.expand().contains(&Method::Exact) {
+        check_exact_memory(inst.num_robots(), args.memory_limit)?;
+    }
     let solved: Vec<Solved> = args
         .method
         .expand()

@@ -129,7 +129,7 @@ pub struct TrainArgs {
     pub resume: bool,
     /// Refuse a map whose training needs more memory than this, such as 8G or 512M
     /// (default: the memory the system reports available).
-    #[arg(long, value_name = "SIZE", value_parser = memory_size)]
+    #[arg(long, value_name = "SIZE", value_parser = memory::parse_size_arg)]
     pub memory_limit: Option<u128>,
     /// Common flags.
     #[command(flatten)]
@@ -430,11 +430,6 @@ fn map_side(text: &str) -> Result<usize, String> {
         Ok(_) => Err("must be at least 1".to_string()),
         Err(_) => Err("must be a whole number of at least 1".to_string()),
     }
-}
-
-/// Parses `--memory-limit`.
-fn memory_size(text: &str) -> Result<u128, String> {
-    memory::parse_size(text).map_err(|e| e.to_string())
 }
 
 /// Parses `HxW` (for example `28x28`).
