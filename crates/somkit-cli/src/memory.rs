@@ -17,8 +17,10 @@
 //! estimate: 1.46 GiB for an estimate of 1.88 GiB (batch, 400 x 400 units of dimension
 //! 784), 5.85 GiB for 5.90 GiB (online, 1000 x 1000 x 784); see `docs/limits.md`.
 //!
-//! The limit is `--memory-limit`, else the memory the system reports as available
-//! (`MemAvailable` in `/proc/meminfo`) when the check runs, else 16 GiB.
+//! The limit is `--memory-limit`, else 90 % of the memory the system reports as available
+//! (`MemAvailable` in `/proc/meminfo`) when the check runs, else 16 GiB. The margin is
+//! there because `MemAvailable` counts page cache the kernel may not give back in time: an
+//! allocation of all of it can still meet the out-of-memory killer.
 
 use std::path::Path;
 
@@ -124,10 +126,13 @@ impl TrainingMemory {
     }
 }
 
-/// The memory limit: `flag` when given, else the system's available memory, else
-/// [`FALLBACK_LIMIT`].
+/// Share of the available memory a run may plan to use, in percent.
+pub const AVAILABLE_SHARE: u128 = 90;
+
+/// The memory limit: `flag` when given, else [`AVAILABLE_SHARE`] % of the system's
+/// available memory, else [`FALLBACK_LIMIT`].
 pub fn limit(flag: Option<u128>) -> u128 {
-    flag.or_else(|| available(Path::new("/proc/meminfo")))
+    flag.or_else(|| available(Path::new("/proc/meminfo")).map(|a| a / 100 * AVAILABLE_SHARE))
         .unwrap_or(FALLBACK_LIMIT)
 }
 

@@ -30,7 +30,7 @@ pub struct AssignArgs {
     #[command(flatten)]
     pub som: SomArgs,
     /// Refuse an exact solve whose cost matrix needs more memory than this, such as 8G
-    /// (default: the memory the system reports available).
+    /// (default: 90 % of the memory the system reports available).
     #[arg(long, value_name = "SIZE", value_parser = crate::memory::parse_size_arg)]
     pub memory_limit: Option<u128>,
     /// Common flags.
@@ -181,7 +181,7 @@ pub fn check_exact_memory(robots: usize, flag: Option<u128>) -> Result<()> {
     if bytes > limit {
         let source = match flag {
             Some(_) => "the limit is --memory-limit",
-            None => "the limit is the available memory; see --memory-limit",
+            None => "the limit is 90 % of the available memory; see --memory-limit",
         };
         anyhow::bail!(
             "not enough memory for the exact solver ({source}): a {k} x {k} cost matrix needs {bytes} bytes ({}), more than the limit of {limit} bytes ({})",

@@ -128,7 +128,7 @@ pub struct TrainArgs {
     #[arg(long)]
     pub resume: bool,
     /// Refuse a map whose training needs more memory than this, such as 8G or 512M
-    /// (default: the memory the system reports available).
+    /// (default: 90 % of the memory the system reports available).
     #[arg(long, value_name = "SIZE", value_parser = memory::parse_size_arg)]
     pub memory_limit: Option<u128>,
     /// Common flags.
@@ -518,7 +518,7 @@ pub fn run(args: TrainArgs) -> Result<()> {
         .check(&shape, limit)
         .with_context(|| match args.memory_limit {
             Some(_) => "not enough memory for this map (the limit is --memory-limit)",
-            None => "not enough memory for this map (the limit is the available memory; see --memory-limit)",
+            None => "not enough memory for this map (the limit is 90 % of the available memory; see --memory-limit)",
         })?;
     let settings = (plan.checkpoint_every.is_some() || args.resume)
         .then(|| run_settings(&plan, &trainer, &data));
