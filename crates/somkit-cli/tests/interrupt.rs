@@ -78,6 +78,30 @@ fn wait_for(path: &Path, child: &mut Child) {
     }
 }
 
+/// Waits until the process catches `signal` (its handler is installed: the bit is set in
+/// `SigCgt` of `/proc/PID/status`).
+fn wait_until_caught(child: &mut Child, signal: libc::c_int) {
+    let start = Instant::now();
+    loop {
+        let status =
+            std::fs::read_to_string(format!("/proc/{}/status", child.id())).unwrap_or_default();
+        let caught = status
+            .lines()
+            .find_map(|l| l.strip_prefix("SigCgt:"))
+            .and_then(|hex| u64::from_str_radix(hex.trim(), 16).ok())
+            .is_some_and(|mask| mask >> (signal - 1) & 1 == 1);
+        if caught {
+            return;
+        }
+        assert!(child.try_wait().unwrap().is_none(), "the process ended");
+        assert!(
+            start.elapsed() < PATIENCE,
+            "the signal handler did not appear"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
 /// metrics.json without its timing, which differs between runs.
 fn metrics_without_time(dir: &Path) -> Value {
     let text = std::fs::read_to_string(dir.join("metrics.json")).unwrap();
@@ -204,7 +228,7 @@ fn sigint_outside_training_stops_at_once_without_partial_files() {
     let dir = tmp.path();
     std::fs::create_dir_all(dir.join("out")).unwrap();
     write(&dir.join("out"), "earlier.txt", "earlier\n");
-    let child = Command::new(assert_cmd::cargo::cargo_bin("somkit"))
+    let mut child = Command::new(assert_cmd::cargo::cargo_bin("somkit"))
         .current_dir(dir)
         .args([
             "enumerate",
@@ -218,7 +242,8 @@ fn sigint_outside_training_stops_at_once_without_partial_files() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(300));
+    wait_until_caught(&mut child, libc::SIGINT);
+    std::thread::sleep(Duration::from_millis(200));
     // SAFETY: kill(2) on the child's process id.
     assert_eq!(
         unsafe { libc::kill(child.id() as libc::pid_t, libc::SIGINT) },
