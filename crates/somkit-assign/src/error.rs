@@ -187,6 +187,50 @@ pub enum AssignError {
         /// Where it was named, e.g. "the breakdown event at step 40".
         context: String,
     },
+    /// An ability level, requirement or magnitude is NaN, infinite or negative.
+    #[error("{owner} {index} has an invalid value {value} for ability {ability}: levels must be finite and non-negative")]
+    BadAbility {
+        /// "robot", "task" or "ability set".
+        owner: &'static str,
+        /// Index of the robot or task (0 for the ability set).
+        index: usize,
+        /// Index of the ability.
+        ability: usize,
+        /// The value.
+        value: f64,
+    },
+    /// A vector of abilities does not have one entry per ability of the set.
+    #[error("{owner} {index} lists {got} ability values, but the ability set has {expected}")]
+    AbilityCountMismatch {
+        /// "robot" or "task".
+        owner: &'static str,
+        /// Index of the robot or task.
+        index: usize,
+        /// Entries given.
+        got: usize,
+        /// Abilities in the set.
+        expected: usize,
+    },
+    /// No robot at all is qualified for a task, and unqualified pairs are forbidden.
+    #[error("no robot is qualified for task {task} ({name}) and unqualified pairs are forbidden")]
+    NoQualifiedRobot {
+        /// Index of the task.
+        task: usize,
+        /// Its name.
+        name: String,
+    },
+    /// A reward, cost or benefit came out NaN or infinite.
+    #[error("the {what} of robot {robot} for task {task} is not finite: {value}")]
+    NonFiniteBenefit {
+        /// "reward" or "cost".
+        what: &'static str,
+        /// The robot.
+        robot: usize,
+        /// The task.
+        task: usize,
+        /// The value.
+        value: f64,
+    },
     /// A scenario is inconsistent in a way no other variant names.
     #[error("invalid scenario: {reason}")]
     InvalidScenario {
@@ -196,4 +240,4 @@ pub enum AssignError {
 }
 
 /// Shorthand for results of this crate.
-pub type Result<T> = std::result::Result<T, AssignError>;
+pub type Result<T, E = AssignError> = std::result::Result<T, E>;

@@ -21,6 +21,9 @@
 //!   problems by enumeration.
 //! - [`som::kmneuron`]: the K·M-neuron SOM with workload balance, demands, and a network
 //!   kept warm between plans.
+//! - [`roles`]: heterogeneous robots and roles (Yang et al., 2007): ability vectors,
+//!   qualification, the benefit of a robot in a role, role assignment by maximum benefit
+//!   (exact), greedy and the K-neuron SOM with qualification masks, a robot-soccer scenario.
 //! - [`simulate`]: time-stepped runs of a JSON [`simulate::Scenario`] (moving targets,
 //!   robots breaking down, targets appearing) under a planner; the SOM against the
 //!   receding-horizon exact re-solve and the routing heuristic.
@@ -46,6 +49,7 @@ pub mod instance;
 pub mod plan;
 pub mod point;
 pub mod random;
+pub mod roles;
 pub mod routing;
 pub mod simulate;
 pub mod som;

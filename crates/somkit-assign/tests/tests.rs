@@ -5,6 +5,7 @@ mod exact;
 mod instance;
 mod kmneuron;
 mod random;
+mod roles;
 mod routing;
 mod simulate;
 mod som;

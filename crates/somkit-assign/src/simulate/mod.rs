@@ -4,11 +4,11 @@
 //! step) and events: targets that move (a seeded random walk or a scripted path), robots
 //! that break down, targets that appear. A [`Planner`] is asked for a [`Plan`] at step 0
 //! and again at every step where something changed (an open target moved, a robot broke
-//! down, a target appeared): receding-horizon planning.
+//! down, a target appeared, an open target entered a new stage): receding-horizon planning.
 //!
 //! Every step s = 1, 2, … runs in this order:
-//! 1. moving targets take their step; breakdowns and new targets of step s happen
-//!    (those of step 0 happen before the first plan);
+//! 1. moving targets take their step; breakdowns, stage changes and new targets of step s
+//!    happen (those of step 0 happen before the first plan);
 //! 2. if anything changed, the planner is asked again, from the robots' current positions,
 //!    for the open targets and what they still need;
 //! 3. every working robot moves up to `speed` along its route, towards each target's
@@ -65,6 +65,9 @@ pub trait Planner {
 
     /// Told when a robot (by its scenario index) breaks down; does nothing by default.
     fn robot_removed(&mut self, _robot: usize) {}
+
+    /// Told when a task (by its target index) enters stage `stage`; does nothing by default.
+    fn task_stage(&mut self, _target: usize, _stage: usize) {}
 }
 
 /// Options of a run.
@@ -452,15 +455,22 @@ impl World {
     fn discrete_events(&mut self, s: &Scenario, step: usize, planner: &mut dyn Planner) -> bool {
         let mut changed = false;
         for e in s.events.iter().filter(|e| e.at() == step) {
-            if let Event::Breakdown { robots, .. } = e {
-                for &k in robots {
-                    if !self.broken[k] {
-                        self.broken[k] = true;
-                        self.routes[k].clear();
-                        planner.robot_removed(k);
-                        changed = true;
+            match e {
+                Event::Breakdown { robots, .. } => {
+                    for &k in robots {
+                        if !self.broken[k] {
+                            self.broken[k] = true;
+                            self.routes[k].clear();
+                            planner.robot_removed(k);
+                            changed = true;
+                        }
                     }
                 }
+                Event::Stage { target, stage, .. } => {
+                    planner.task_stage(*target, *stage);
+                    changed |= self.is_open(*target);
+                }
+                _ => {}
             }
         }
         for j in 0..self.tpos.len() {

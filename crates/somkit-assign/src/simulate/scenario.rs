@@ -108,6 +108,16 @@ pub enum Event {
         #[serde(default = "one")]
         demand: usize,
     },
+    /// A target (a task) enters a new stage at step `at`: what it requires changes, and the
+    /// planner is told ([`super::Planner::task_stage`]) and asked again if it is open.
+    Stage {
+        /// The step.
+        at: usize,
+        /// The target's number.
+        target: usize,
+        /// The stage it enters.
+        stage: usize,
+    },
     /// Targets walk at random after step `at`.
     RandomWalk {
         /// The step after which they start.
@@ -146,6 +156,7 @@ impl Event {
     pub fn at(&self) -> usize {
         match self {
             Event::Breakdown { at, .. }
+            | Event::Stage { at, .. }
             | Event::NewTarget { at, .. }
             | Event::RandomWalk { at, .. }
             | Event::Path { at, .. } => *at,
@@ -155,6 +166,7 @@ impl Event {
     fn describe(&self) -> String {
         let kind = match self {
             Event::Breakdown { .. } => "breakdown",
+            Event::Stage { .. } => "stage",
             Event::NewTarget { .. } => "new_target",
             Event::RandomWalk { .. } => "random_walk",
             Event::Path { .. } => "path",
@@ -319,6 +331,7 @@ impl Scenario {
                         known(Role::Robot, r, k)?;
                     }
                 }
+                Event::Stage { target, .. } => known(Role::Target, *target, m)?,
                 Event::NewTarget {
                     position, demand, ..
                 } => {

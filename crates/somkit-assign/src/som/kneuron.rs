@@ -36,6 +36,17 @@ pub enum Scaling {
     Raw,
 }
 
+impl Scaling {
+    /// The length of one work unit for points in the box `(lo, hi)`.
+    pub(crate) fn unit(self, (lo, hi): (Point, Point)) -> f64 {
+        let side = (hi.x - lo.x).max(hi.y - lo.y);
+        match self {
+            Scaling::UnitBox if side > 0.0 => side,
+            _ => 1.0,
+        }
+    }
+}
+
 /// Parameters of the K-neuron SOM.
 ///
 /// Defaults follow the ranges given by Zhu & Yang (2006): G0 = 10, α ∈ [0.01, 0.05],
@@ -183,96 +194,117 @@ impl KNeuronSom {
     pub fn solve(&self, inst: &Instance) -> Result<SomOutcome> {
         inst.check_cover()?;
         let p = &self.params;
-        let unit = match p.scaling {
-            Scaling::Raw => 1.0,
-            Scaling::UnitBox => {
-                let (lo, hi) = inst.bounding_box();
-                let side = (hi.x - lo.x).max(hi.y - lo.y);
-                if side > 0.0 {
-                    side
-                } else {
-                    1.0
-                }
-            }
-        };
-        let to_work = |q: Point| Point::new(q.x / unit, q.y / unit);
-        let targets: Vec<Point> = inst.targets().iter().map(|&q| to_work(q)).collect();
-        let mut weights: Vec<Point> = inst.robots().iter().map(|&q| to_work(q)).collect();
-        let k = weights.len();
-        // Smallest positive target separation; the workspace size when there is none.
-        let d_min = positive_min_separation(&targets).unwrap_or(1.0);
-        let snap2 = (p.eta * d_min).powi(2);
-        let r2 = p.radius * p.radius;
-
-        let mut order: Vec<usize> = (0..inst.num_targets())
+        let unit = p.scaling.unit(inst.bounding_box());
+        let order: Vec<usize> = (0..inst.num_targets())
             .flat_map(|j| std::iter::repeat_n(j, inst.demand(j)))
             .collect();
-        let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
-        let mut trajectories: Vec<Vec<Point>> = inst.robots().iter().map(|&q| vec![q]).collect();
-        let mut won = vec![false; k];
-        let mut start = weights.clone();
-        let mut g = p.g0;
-        let mut epochs = 0;
-        let mut converged = false;
-        for _ in 0..p.max_epochs {
-            order.shuffle(&mut rng);
-            won.fill(false);
-            start.copy_from_slice(&weights);
-            let inv_g2 = 1.0 / (g * g);
-            for &j in &order {
-                let t = targets[j];
-                let mut winner = usize::MAX;
-                let mut best = f64::INFINITY;
-                for (i, w) in weights.iter().enumerate() {
-                    let d = w.distance_squared(t);
-                    if d < best && !won[i] {
-                        best = d;
-                        winner = i;
+        let run = dynamics(p, inst.robots(), inst.targets(), order, unit, &|_, _| true);
+        finish(inst, run.trajectories, unit, run.epochs, run.converged)
+    }
+}
+
+/// Where the SOM's dynamics stopped.
+pub(crate) struct Dynamics {
+    /// Per robot, its start and its position after every epoch (original units; start and
+    /// end only when recording is off).
+    pub trajectories: Vec<Vec<Point>>,
+    /// Epochs run.
+    pub epochs: usize,
+    /// Whether no weight moved more than ε in the last epoch.
+    pub converged: bool,
+}
+
+/// Runs the epochs of the K-neuron SOM: `order` lists the presentations of one epoch
+/// (target indices, shuffled anew every epoch) and `eligible(robot, target)` says which
+/// neurons may win or learn a target (every one for the plain SOM; the qualified robots
+/// for the role SOM). A presentation without a free eligible neuron is skipped.
+pub(crate) fn dynamics(
+    p: &KNeuronParams,
+    robots: &[Point],
+    targets: &[Point],
+    mut order: Vec<usize>,
+    unit: f64,
+    eligible: &dyn Fn(usize, usize) -> bool,
+) -> Dynamics {
+    let to_work = |q: Point| Point::new(q.x / unit, q.y / unit);
+    let targets: Vec<Point> = targets.iter().map(|&q| to_work(q)).collect();
+    let mut weights: Vec<Point> = robots.iter().map(|&q| to_work(q)).collect();
+    let k = weights.len();
+    // Smallest positive target separation; the workspace size when there is none.
+    let d_min = positive_min_separation(&targets).unwrap_or(1.0);
+    let snap2 = (p.eta * d_min).powi(2);
+    let r2 = p.radius * p.radius;
+
+    let mut rng = ChaCha8Rng::seed_from_u64(p.seed);
+    let mut trajectories: Vec<Vec<Point>> = robots.iter().map(|&q| vec![q]).collect();
+    let mut won = vec![false; k];
+    let mut start = weights.clone();
+    let mut g = p.g0;
+    let mut epochs = 0;
+    let mut converged = false;
+    for _ in 0..p.max_epochs {
+        order.shuffle(&mut rng);
+        won.fill(false);
+        start.copy_from_slice(&weights);
+        let inv_g2 = 1.0 / (g * g);
+        for &j in &order {
+            let t = targets[j];
+            let mut winner = usize::MAX;
+            let mut best = f64::INFINITY;
+            for (i, w) in weights.iter().enumerate() {
+                let d = w.distance_squared(t);
+                if d < best && !won[i] && eligible(i, j) {
+                    best = d;
+                    winner = i;
+                }
+            }
+            if winner == usize::MAX {
+                continue;
+            }
+            let rw = weights[winner];
+            for (i, (w, &done)) in weights.iter_mut().zip(&won).enumerate() {
+                let d2 = w.distance_squared(rw);
+                if !done && (d2 < r2 || d2 == 0.0) && eligible(i, j) {
+                    if w.distance_squared(t) < snap2 {
+                        *w = t;
+                    } else {
+                        let step = p.beta * (-d2 * inv_g2).exp();
+                        w.x += step * (t.x - w.x);
+                        w.y += step * (t.y - w.y);
                     }
                 }
-                // Presentations never outnumber the robots (checked above), so a free
-                // neuron always exists.
-                let rw = weights[winner];
-                for (w, &done) in weights.iter_mut().zip(&won) {
-                    let d2 = w.distance_squared(rw);
-                    if !done && (d2 < r2 || d2 == 0.0) {
-                        if w.distance_squared(t) < snap2 {
-                            *w = t;
-                        } else {
-                            let step = p.beta * (-d2 * inv_g2).exp();
-                            w.x += step * (t.x - w.x);
-                            w.y += step * (t.y - w.y);
-                        }
-                    }
-                }
-                won[winner] = true;
             }
-            epochs += 1;
-            g *= 1.0 - p.alpha;
-            let moved = weights
-                .iter()
-                .zip(&start)
-                .map(|(a, b)| a.distance_squared(*b))
-                .fold(0.0, f64::max)
-                .sqrt();
-            if p.record_trajectories {
-                for (traj, w) in trajectories.iter_mut().zip(&weights) {
-                    traj.push(Point::new(w.x * unit, w.y * unit));
-                }
-            }
-            if let Some(eps) = p.epsilon {
-                if moved <= eps {
-                    converged = true;
-                    break;
-                }
-            }
+            won[winner] = true;
         }
-        if !p.record_trajectories {
+        epochs += 1;
+        g *= 1.0 - p.alpha;
+        let moved = weights
+            .iter()
+            .zip(&start)
+            .map(|(a, b)| a.distance_squared(*b))
+            .fold(0.0, f64::max)
+            .sqrt();
+        if p.record_trajectories {
             for (traj, w) in trajectories.iter_mut().zip(&weights) {
                 traj.push(Point::new(w.x * unit, w.y * unit));
             }
         }
-        finish(inst, trajectories, unit, epochs, converged)
+        if let Some(eps) = p.epsilon {
+            if moved <= eps {
+                converged = true;
+                break;
+            }
+        }
+    }
+    if !p.record_trajectories {
+        for (traj, w) in trajectories.iter_mut().zip(&weights) {
+            traj.push(Point::new(w.x * unit, w.y * unit));
+        }
+    }
+    Dynamics {
+        trajectories,
+        epochs,
+        converged,
     }
 }
 
