@@ -28,6 +28,7 @@
 //! ```
 
 pub mod exact;
+pub mod mtsp;
 
 use serde::{Deserialize, Serialize};
 
