@@ -119,8 +119,18 @@ pub(crate) fn repair_sizes(inst: &MtspInstance, routes: &mut [Vec<usize>]) -> us
         let short = routes.iter().position(|r| r.len() < lo);
         let long = routes.iter().position(|r| r.len() > hi);
         let (takers, givers): (Vec<usize>, Vec<usize>) = match (short, long) {
-            (Some(s), _) => (vec![s], (0..routes.len()).filter(|&r| routes[r].len() > lo).collect()),
-            (None, Some(l)) => ((0..routes.len()).filter(|&r| routes[r].len() < hi).collect(), vec![l]),
+            (Some(s), _) => (
+                vec![s],
+                (0..routes.len())
+                    .filter(|&r| routes[r].len() > lo)
+                    .collect(),
+            ),
+            (None, Some(l)) => (
+                (0..routes.len())
+                    .filter(|&r| routes[r].len() < hi)
+                    .collect(),
+                vec![l],
+            ),
             (None, None) => return moved,
         };
         let mut pick = (f64::INFINITY, 0, 0, 0, 0);

@@ -140,7 +140,11 @@ pub enum MtspError {
 pub type Result<T, E = MtspError> = std::result::Result<T, E>;
 
 /// A parse error of `format` at 1-based `line`.
-pub(crate) fn parse_error(format: &'static str, line: usize, message: impl Into<String>) -> MtspError {
+pub(crate) fn parse_error(
+    format: &'static str,
+    line: usize,
+    message: impl Into<String>,
+) -> MtspError {
     MtspError::Parse {
         format,
         line,

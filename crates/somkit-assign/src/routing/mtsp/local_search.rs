@@ -171,15 +171,17 @@ fn relocate(t: &Tours, a: usize, b: usize, cur: Cost) -> Option<Move> {
     let pb = t.pos_of[b] as isize;
     for (i, j, a_first) in strings_at(t, a) {
         let l = j - i + 1;
-        if ra != rb
-            && (!t.size_ok(t.routes[ra].len() - l) || !t.size_ok(t.routes[rb].len() + l))
-        {
+        if ra != rb && (!t.size_ok(t.routes[ra].len() - l) || !t.size_ok(t.routes[rb].len() + l)) {
             continue;
         }
         if ra == rb && (i as isize..=j as isize).contains(&pb) {
             continue;
         }
-        let o = if a_first { t.routes[ra][j] } else { t.routes[ra][i] };
+        let o = if a_first {
+            t.routes[ra][j]
+        } else {
+            t.routes[ra][i]
+        };
         let (p, q) = (t.at(ra, i as isize - 1), t.at(ra, j as isize + 1));
         // What leaving the string saves on its edges, and its own length.
         let removal = t.d(p, t.routes[ra][i]) + t.d(t.routes[ra][j], q) - t.d(p, q);
@@ -200,12 +202,7 @@ fn relocate(t: &Tours, a: usize, b: usize, cur: Cost) -> Option<Move> {
                 let l2 = t.len[ra] - removal + ins;
                 t.cost_with(ra, l2, ra, l2)
             } else {
-                t.cost_with(
-                    ra,
-                    t.len[ra] - removal - inner,
-                    rb,
-                    t.len[rb] + ins + inner,
-                )
+                t.cost_with(ra, t.len[ra] - removal - inner, rb, t.len[rb] + ins + inner)
             };
             if new.better_than(cur, t.objective) {
                 return Some(Move::Relocate {
@@ -230,12 +227,16 @@ fn exchange(t: &Tours, a: usize, b: usize, cur: Cost) -> Option<Move> {
     let pb = t.pos_of[b] as isize;
     for (i, j, a_first) in strings_at(t, a) {
         let l1 = j - i + 1;
-        let o = if a_first { t.routes[ra][j] } else { t.routes[ra][i] };
+        let o = if a_first {
+            t.routes[ra][j]
+        } else {
+            t.routes[ra][i]
+        };
         let (p, q) = (t.at(ra, i as isize - 1), t.at(ra, j as isize + 1));
         let out_a = t.d(p, t.routes[ra][i]) + t.d(t.routes[ra][j], q);
         let inner_a = t.cum[ra][j] - t.cum[ra][i];
         for l2 in 1..=MAX_STRING {
-            if !t.size_ok(na - l1 + l2) || !t.size_ok(nb - l2 + l1) {
+            if l2 > nb || !t.size_ok(na - l1 + l2) || !t.size_ok(nb - l2 + l1) {
                 continue;
             }
             for after_b in [true, false] {
@@ -384,7 +385,12 @@ fn apply(t: &mut Tours, mv: Move, touched: &mut Vec<usize>) {
             flip_b,
         } => {
             for (r, p, l) in [(ra, ia, la), (rb, ib, lb)] {
-                for q in [p as isize - 1, p as isize, (p + l) as isize - 1, (p + l) as isize] {
+                for q in [
+                    p as isize - 1,
+                    p as isize,
+                    (p + l) as isize - 1,
+                    (p + l) as isize,
+                ] {
                     mark(t, r, q);
                 }
             }

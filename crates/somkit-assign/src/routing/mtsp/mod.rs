@@ -16,6 +16,9 @@
 //!   over 2-opt, Or-opt, relocate, swap, cross-exchange and 2-opt* moves, then an iterated
 //!   ruin-and-recreate search with late acceptance, within an iteration or time budget,
 //!   deterministic for a seed.
+//! - [`som`]: the K·M-neuron SOM in its routing regime and the elastic-ring SOM of
+//!   Somhom et al. (1999), each optionally followed by the same local search.
+//! - [`methods`]: every method by name, run the same way.
 //! - [`exact`]: the optimum of tiny instances by enumeration.
 //!
 //! ```
@@ -35,13 +38,16 @@ pub mod error;
 pub mod exact;
 mod instance;
 mod local_search;
+pub mod methods;
 pub mod mils;
 mod neighbours;
 pub mod search;
+pub mod som;
 mod tours;
 pub mod tsplib;
 
 pub use error::{Defect, MtspError, Result};
 pub use instance::{Evaluation, Metric, MtspInstance};
+pub use methods::Method;
 
 pub use crate::routing::Objective;

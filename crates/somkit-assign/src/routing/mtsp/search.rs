@@ -132,7 +132,11 @@ impl SearchParams {
             return bad("neighbours", "0".into(), "at least one neighbour is needed");
         }
         if self.history == 0 {
-            return bad("history", "0".into(), "the history needs at least one entry");
+            return bad(
+                "history",
+                "0".into(),
+                "the history needs at least one entry",
+            );
         }
         if self.mean_removed == 0 || self.max_string == 0 {
             return bad(

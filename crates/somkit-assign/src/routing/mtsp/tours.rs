@@ -61,13 +61,7 @@ pub(crate) struct Tours<'a> {
 impl<'a> Tours<'a> {
     /// The state of `routes`, with the instance's route-size bounds.
     pub fn new(inst: &'a MtspInstance, objective: Objective, routes: Vec<Vec<usize>>) -> Self {
-        Self::with_bounds(
-            inst,
-            objective,
-            routes,
-            inst.min_size(),
-            inst.max_size(),
-        )
+        Self::with_bounds(inst, objective, routes, inst.min_size(), inst.max_size())
     }
 
     /// The state of `routes` with explicit route-size bounds.
@@ -173,12 +167,13 @@ impl<'a> Tours<'a> {
         let (total, mut max) = if a == b {
             (self.total - self.len[a] + la, la)
         } else {
-            (
-                self.total - self.len[a] - self.len[b] + la + lb,
-                la.max(lb),
-            )
+            (self.total - self.len[a] - self.len[b] + la + lb, la.max(lb))
         };
-        if let Some(&o) = self.top.iter().find(|&&o| o != a && o != b && o != usize::MAX) {
+        if let Some(&o) = self
+            .top
+            .iter()
+            .find(|&&o| o != a && o != b && o != usize::MAX)
+        {
             max = max.max(self.len[o]);
         }
         Cost { max, total }

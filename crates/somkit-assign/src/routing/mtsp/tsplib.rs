@@ -59,12 +59,14 @@ impl TsplibProblem {
     /// The instance, with `salesmen` when given, else the file's `SALESMEN` (an error when
     /// neither says), and the file's route-size bounds.
     pub fn into_instance(self, salesmen: Option<usize>) -> Result<MtspInstance> {
-        let m = salesmen.or(self.salesmen).ok_or_else(|| MtspError::InvalidInstance {
-            reason: format!(
-                "{}: the file has no SALESMEN and no number of salesmen was given",
-                self.name
-            ),
-        })?;
+        let m = salesmen
+            .or(self.salesmen)
+            .ok_or_else(|| MtspError::InvalidInstance {
+                reason: format!(
+                    "{}: the file has no SALESMEN and no number of salesmen was given",
+                    self.name
+                ),
+            })?;
         let n = self.points.len().saturating_sub(1);
         let inst = MtspInstance::new(self.name, self.points, self.metric, m)?;
         match (self.min_size, self.max_size) {
@@ -205,7 +207,10 @@ fn coord_section<'a>(
             return Err(parse_error(
                 PROBLEM,
                 line,
-                format!("{} fields where node {expected} `id x y` is expected", fields.len()),
+                format!(
+                    "{} fields where node {expected} `id x y` is expected",
+                    fields.len()
+                ),
             ));
         }
         if fields[0].parse::<usize>().ok() != Some(expected) {
@@ -217,7 +222,11 @@ fn coord_section<'a>(
         }
         let coord = |s: &str, axis: &str| match s.parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(v),
-            _ => Err(parse_error(PROBLEM, line, format!("bad {axis} coordinate {s:?}"))),
+            _ => Err(parse_error(
+                PROBLEM,
+                line,
+                format!("bad {axis} coordinate {s:?}"),
+            )),
         };
         points.push(Point::new(coord(fields[1], "x")?, coord(fields[2], "y")?));
     }
@@ -251,7 +260,11 @@ fn depot_section<'a>(
             }
         }
     }
-    Err(parse_error(PROBLEM, start, "DEPOT_SECTION does not end with -1"))
+    Err(parse_error(
+        PROBLEM,
+        start,
+        "DEPOT_SECTION does not end with -1",
+    ))
 }
 
 /// Reads a tour file of an instance with `nodes` nodes (the depot and the cities).
