@@ -21,7 +21,7 @@
 //!             SALESMEN : 2\nNODE_COORD_SECTION\n1 0 0\n2 3 4\n3 -3 4\nEOF\n";
 //! let inst = tsplib::parse_problem(text)?.into_instance(None)?;
 //! let routes = tsplib::parse_tour("TOUR_SECTION\n1\n2\n4\n3\n-1\nEOF\n", 3)?;
-//! assert_eq!(routes, vec![vec![2], vec![3]]);
+//! assert_eq!(routes, vec![vec![1], vec![2]]);
 //! assert_eq!(inst.check(&routes)?.max, 10.0);
 //! # Ok::<(), somkit_assign::routing::mtsp::MtspError>(())
 //! ```
