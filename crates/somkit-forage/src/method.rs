@@ -1,0 +1,245 @@
+//! The methods an experiment compares, and every option they take.
+
+use std::str::FromStr;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{ForageError, Result};
+use crate::policy::{
+    Assigner, AssignerKind, AssignerParams, Explorer, Genetic, GeneticParams, Oracle, RandomParams,
+    RandomSearch, Sensed, Sweep,
+};
+use crate::scenario::Scenario;
+use crate::world::{Policy, RunOptions};
+
+/// A method of the comparison.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// The fuzzy-logic chaos GA.
+    Fcga,
+    /// The pure chaos GA.
+    Pcga,
+    /// The random-search baseline.
+    Random,
+    /// The lawn-mower sweep.
+    Sweep,
+    /// The SOM given the true targets at step 0.
+    SomOracle,
+    /// Explore, then the SOM assigns the sensed targets.
+    SomSensed,
+    /// The exact reference given the true targets.
+    ExactOracle,
+    /// Explore, then the exact reference assigns the sensed targets.
+    ExactSensed,
+}
+
+impl Method {
+    /// Every method, in table order (its index also names its seed stream).
+    pub const ALL: [Method; 8] = [
+        Method::Fcga,
+        Method::Pcga,
+        Method::Random,
+        Method::Sweep,
+        Method::SomOracle,
+        Method::SomSensed,
+        Method::ExactOracle,
+        Method::ExactSensed,
+    ];
+
+    /// The three methods of the paper's tables.
+    pub const PAPER: [Method; 3] = [Method::Fcga, Method::Pcga, Method::Random];
+
+    /// The name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Fcga => "fcga",
+            Method::Pcga => "pcga",
+            Method::Random => "random",
+            Method::Sweep => "sweep",
+            Method::SomOracle => "som-oracle",
+            Method::SomSensed => "som-sensed",
+            Method::ExactOracle => "exact-oracle",
+            Method::ExactSensed => "exact-sensed",
+        }
+    }
+
+    /// The label in tables.
+    pub fn label(self) -> &'static str {
+        match self {
+            Method::Fcga => "FCGA",
+            Method::Pcga => "PCGA",
+            Method::Random => "Random",
+            Method::Sweep => "Sweep",
+            Method::SomOracle => "SOM oracle",
+            Method::SomSensed => "SOM sensed",
+            Method::ExactOracle => "Exact oracle",
+            Method::ExactSensed => "Exact sensed",
+        }
+    }
+
+    /// Its index in [`Method::ALL`].
+    pub fn index(self) -> u64 {
+        Method::ALL.iter().position(|&m| m == self).expect("listed") as u64
+    }
+}
+
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Method {
+    type Err = ForageError;
+
+    fn from_str(s: &str) -> Result<Self> {
+        Method::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| ForageError::UnknownName {
+                what: "method",
+                name: s.to_string(),
+                expected: Method::ALL.map(Method::name).join(", "),
+            })
+    }
+}
+
+/// How explore-then-assign explores.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ExploreKind {
+    /// The lawn-mower sweep (default).
+    #[default]
+    Sweep,
+    /// FCGA.
+    Fcga,
+}
+
+/// Options of explore-then-assign.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct SensedParams {
+    /// How free robots explore.
+    pub explore: ExploreKind,
+    /// r_d: a target is known once closer than this to a working robot (default `None`:
+    /// R_t, where its field becomes non-zero).
+    pub detect_radius: Option<f64>,
+}
+
+/// Every option of every method, with the paper's values and the proposed reconstructions
+/// as defaults.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MethodConfig {
+    /// FCGA.
+    pub fcga: GeneticParams,
+    /// PCGA.
+    pub pcga: GeneticParams,
+    /// The random search.
+    pub random: RandomParams,
+    /// The SOM and the exact reference.
+    pub assigner: AssignerParams,
+    /// Explore-then-assign.
+    pub sensed: SensedParams,
+    /// Rules of every run.
+    pub run: RunOptions,
+}
+
+impl Default for MethodConfig {
+    fn default() -> Self {
+        MethodConfig {
+            fcga: GeneticParams::fcga(),
+            pcga: GeneticParams::pcga(),
+            random: RandomParams::default(),
+            assigner: AssignerParams::default(),
+            sensed: SensedParams::default(),
+            run: RunOptions::default(),
+        }
+    }
+}
+
+impl MethodConfig {
+    /// The paper's parameters with the three repairs this crate's README measures: a target
+    /// counts as found from its four orthogonal neighbours too (R1 with `reach_radius = 1`,
+    /// for every method, so that a robot cannot circle a target on the plateau of eq. 1
+    /// where the other targets' fields outweigh its own cell), u2 on circular direction
+    /// differences (F1: the codes' difference pushes teams towards east and south-east),
+    /// and a one-sided u1 (F3: the two-sided Gaussian with its tiny self-adapted width
+    /// freezes the team's dispersion). Everything else keeps its default.
+    ///
+    /// ```
+    /// use somkit_forage::MethodConfig;
+    /// let c = MethodConfig::repaired();
+    /// assert_eq!(c.run.reach_radius, 1.0);
+    /// assert!(c.fcga.fuzzy.as_ref().is_some_and(|f| f.circular_u2 && f.one_sided_u1));
+    /// ```
+    pub fn repaired() -> Self {
+        let mut c = MethodConfig::default();
+        c.run.reach_radius = 1.0;
+        if let Some(f) = c.fcga.fuzzy.as_mut() {
+            f.circular_u2 = true;
+            f.one_sided_u1 = true;
+        }
+        c
+    }
+
+    /// Checks every option.
+    pub fn check(&self) -> Result<()> {
+        self.fcga.check()?;
+        self.pcga.check()?;
+        self.random.check()?;
+        self.assigner.check()?;
+        self.run.check()?;
+        if let Some(r) = self.sensed.detect_radius {
+            if !(r.is_finite() && r > 0.0) {
+                return Err(ForageError::InvalidParameter {
+                    name: "detect_radius",
+                    value: r.to_string(),
+                    reason: "must be finite and positive",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// A fresh policy of `method` for `scenario`, its random streams fixed by `seed`.
+    pub fn policy(
+        &self,
+        method: Method,
+        scenario: &Scenario,
+        seed: u64,
+    ) -> Result<Box<dyn Policy>> {
+        let assigner = |kind| Assigner::new(kind, self.assigner.clone(), seed);
+        Ok(match method {
+            Method::Fcga => Box::new(Genetic::new(self.fcga.clone(), seed)?),
+            Method::Pcga => Box::new(Genetic::new(self.pcga.clone(), seed)?),
+            Method::Random => Box::new(RandomSearch::new(self.random.clone(), seed)?),
+            Method::Sweep => Box::new(Sweep::new(scenario)),
+            Method::SomOracle => Box::new(Oracle::new(
+                assigner(AssignerKind::Som)?,
+                scenario.targets(),
+            )),
+            Method::ExactOracle => Box::new(Oracle::new(
+                assigner(AssignerKind::Exact)?,
+                scenario.targets(),
+            )),
+            Method::SomSensed => {
+                Box::new(self.sensed(assigner(AssignerKind::Som)?, scenario, seed)?)
+            }
+            Method::ExactSensed => {
+                Box::new(self.sensed(assigner(AssignerKind::Exact)?, scenario, seed)?)
+            }
+        })
+    }
+
+    fn sensed(&self, assigner: Assigner, scenario: &Scenario, seed: u64) -> Result<Sensed> {
+        let explorer = match self.sensed.explore {
+            ExploreKind::Sweep => Explorer::Sweep(Sweep::new(scenario)),
+            ExploreKind::Fcga => Explorer::Genetic(Box::new(Genetic::new(
+                self.fcga.clone(),
+                seed.wrapping_add(1),
+            )?)),
+        };
+        let radius = self.sensed.detect_radius.unwrap_or(scenario.field().radius);
+        Sensed::new(assigner, explorer, scenario.targets().len(), radius)
+    }
+}

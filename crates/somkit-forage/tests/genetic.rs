@@ -1,0 +1,172 @@
+use proptest::prelude::*;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use somkit_forage::fuzzy::{u1, u2, u3, u4};
+use somkit_forage::ga::GaOutput;
+use somkit_forage::policy::{reference_fitness, Genetic, GeneticParams};
+use somkit_forage::{run, Cell, Dir8, Observation, Policy, Result, RunOptions, Scenario};
+
+use crate::common::scenario;
+
+proptest! {
+    #[test]
+    fn u2_lies_in_the_unit_interval(codes in prop::collection::vec(0u8..8, 2..8), circular in any::<bool>()) {
+        let v = u2(&codes, circular);
+        prop_assert!((0.0..=1.0).contains(&v));
+        let same = vec![codes[0]; codes.len()];
+        prop_assert_eq!(u2(&same, circular), 0.0);
+    }
+
+    #[test]
+    fn u3_lies_between_1_and_the_smaller_of_n_and_n_d(districts in prop::collection::vec(0usize..4, 1..10)) {
+        let v = u3(&districts, 4);
+        let n = districts.len() as f64;
+        prop_assert!(v >= 1.0 && v <= n.min(4.0) + 1e-12);
+    }
+
+    #[test]
+    fn u1_is_a_membership_grade(delta in 0.0f64..1.0, c in 0.0f64..1.0, s in 0.0f64..0.5) {
+        let v = u1(delta, c, s, 3, false);
+        prop_assert!(v > 0.0 || s > 0.0);
+        prop_assert!(v <= 1.0);
+    }
+}
+
+#[test]
+fn the_fuzzy_guards_of_r10_hold() {
+    assert_eq!(u1(0.3, 0.1, 0.0, 3, false), 1.0, "sigma 0");
+    assert_eq!(u1(0.3, 0.1, 0.05, 1, false), 1.0, "one robot");
+    assert_eq!(u1(0.3, 0.1, 0.05, 3, true), 1.0, "F3 above the centre");
+    assert_eq!(u2(&[5], false), 1.0, "one robot");
+    assert_eq!(u2(&[0, 7], false), 1.0);
+    assert_eq!(u2(&[0, 7], true), 0.25, "F1: 0 and 7 are neighbours");
+    assert_eq!(u3(&[0, 0, 0], 4), 1.0);
+    assert_eq!(u3(&[0, 0, 1], 4), 1.5);
+    assert_eq!(u3(&[0, 1, 2], 4), 3.0);
+    assert_eq!(u4([0.2, 0.3]), 1.0, "a sum below 1 counts as 1");
+    assert_eq!(u4([2.0, 3.0]), 0.2);
+}
+
+/// Runs a genetic planner and, at every step, checks its fitness tables against the
+/// equations for random chromosomes and, for PCGA, its choice against brute force.
+struct Checked {
+    inner: Genetic,
+    targets: Vec<Cell>,
+    rng: ChaCha8Rng,
+    steps: usize,
+    brute_force_matches: usize,
+}
+
+impl Policy for Checked {
+    fn name(&self) -> String {
+        self.inner.name()
+    }
+
+    fn moves(&mut self, obs: &Observation<'_>) -> Result<Vec<Option<Dir8>>> {
+        let moves = self.inner.moves(obs)?;
+        let open: Vec<Cell> = (0..self.targets.len())
+            .filter(|&j| !obs.is_found(j))
+            .map(|j| self.targets[j])
+            .collect();
+        let params = self.inner.params().clone();
+        let memory = self.inner.memory_centre_width();
+        let working = obs.working();
+        let rho = (1u64 << (3 * working.len())) - 1;
+        for _ in 0..20 {
+            let code = self.rng.random_range(0..=rho);
+            let fast = self.inner.fitness(obs, code);
+            let slow = reference_fitness(&params, obs, &open, memory, code);
+            assert!(
+                (fast - slow).abs() < 1e-9 * slow.abs().max(1.0),
+                "{fast} vs {slow}"
+            );
+        }
+        if params.fuzzy.is_none() && working.len() <= 3 {
+            let chosen: u64 = working
+                .iter()
+                .enumerate()
+                .map(|(g, &i)| u64::from(moves[i].unwrap().code()) << (3 * g))
+                .sum();
+            let best = (0..=rho)
+                .map(|c| reference_fitness(&params, obs, &open, memory, c))
+                .fold(f64::NEG_INFINITY, f64::max);
+            let got = reference_fitness(&params, obs, &open, memory, chosen);
+            if (got - best).abs() < 1e-9 {
+                self.brute_force_matches += 1;
+            }
+        }
+        self.steps += 1;
+        Ok(moves)
+    }
+}
+
+fn fig5() -> Scenario {
+    scenario(include_str!(
+        "../../../data/forage/fig5_random_locations.json"
+    ))
+}
+
+fn checked(params: GeneticParams, s: &Scenario) -> Checked {
+    Checked {
+        inner: Genetic::new(params, 3).unwrap(),
+        targets: s.targets().to_vec(),
+        rng: ChaCha8Rng::seed_from_u64(9),
+        steps: 0,
+        brute_force_matches: 0,
+    }
+}
+
+#[test]
+fn fcga_fitness_tables_match_the_equations_with_every_flag() {
+    let s = fig5();
+    for flags in 0..16u32 {
+        let mut p = GeneticParams::fcga();
+        let f = p.fuzzy.as_mut().unwrap();
+        f.circular_u2 = flags & 1 != 0;
+        f.penalty_outside = flags & 2 != 0;
+        f.one_sided_u1 = flags & 4 != 0;
+        f.pull_only_together = flags & 8 != 0;
+        p.ga.generations = 5;
+        let mut policy = checked(p, &s);
+        let s = s.clone().with_max_steps(30).unwrap();
+        run(&s, &mut policy, &RunOptions::default()).unwrap();
+        assert!(policy.steps > 0);
+    }
+}
+
+#[test]
+fn pcga_with_best_ever_output_picks_the_brute_force_optimum() {
+    let s = fig5();
+    let mut p = GeneticParams::pcga();
+    p.ga.output = GaOutput::BestEver;
+    let mut policy = checked(p, &s);
+    run(
+        &s.with_max_steps(60).unwrap(),
+        &mut policy,
+        &RunOptions::default(),
+    )
+    .unwrap();
+    assert!(policy.steps >= 10);
+    assert!(
+        policy.brute_force_matches * 100 >= policy.steps * 95,
+        "{} of {} steps at the optimum",
+        policy.brute_force_matches,
+        policy.steps
+    );
+}
+
+#[test]
+fn fcga_records_its_terms_and_counts_chaos() {
+    let s = fig5().with_max_steps(20).unwrap();
+    let p = GeneticParams {
+        record_terms: true,
+        ..GeneticParams::fcga()
+    };
+    let r = run(&s, &mut Genetic::new(p, 1).unwrap(), &RunOptions::default()).unwrap();
+    assert_eq!(r.diagnostics.fuzzy.len(), r.outcome.steps());
+    assert_eq!(r.diagnostics.ga_runs, r.outcome.steps());
+    for t in &r.diagnostics.fuzzy {
+        assert!((0.0..=1.0).contains(&t.u2) && (1.0..=3.0).contains(&t.u3));
+    }
+    assert!(r.diagnostics.chaos_events > 0);
+}
