@@ -86,21 +86,45 @@ fn fmt(v: Option<f64>) -> String {
 /// The paper's table (when there is one) beside ours, then every other method.
 fn print_markdown(r: &somkit_forage::experiment::ExperimentResult) {
     println!("**{}**, {} runs, seed {}:\n", r.title, r.runs, r.seed);
-    if let Some(table) = somkit_forage::paper::TABLES.iter().find(|t| t.experiment == r.experiment) {
-        println!("| | FCGA paper | FCGA ours | PCGA paper | PCGA ours | Random paper | Random ours |");
+    if let Some(table) = somkit_forage::paper::TABLES
+        .iter()
+        .find(|t| t.experiment == r.experiment)
+    {
+        println!(
+            "| | FCGA paper | FCGA ours | PCGA paper | PCGA ours | Random paper | Random ours |"
+        );
         println!("|---|---|---|---|---|---|---|");
-        let ours: Vec<_> = Method::PAPER.iter().map(|&m| r.row(m).map(|row| &row.summary)).collect();
-        let line = |name: &str, paper: &dyn Fn(usize) -> String, us: &dyn Fn(&somkit_forage::stats::Summary) -> String| {
+        let ours: Vec<_> = Method::PAPER
+            .iter()
+            .map(|&m| r.row(m).map(|row| &row.summary))
+            .collect();
+        let line = |name: &str,
+                    paper: &dyn Fn(usize) -> String,
+                    us: &dyn Fn(&somkit_forage::stats::Summary) -> String| {
             let cells: Vec<String> = (0..3)
                 .map(|k| format!("{} | {}", paper(k), ours[k].map_or("–".into(), us)))
                 .collect();
             println!("| {name} | {} |", cells.join(" | "));
         };
-        line("max", &|k| format!("{:.0}", table.rows[k].max), &|s| fmt(s.max));
-        line("min", &|k| format!("{:.0}", table.rows[k].min), &|s| fmt(s.min));
-        line("mean", &|k| format!("{:.1}", table.rows[k].mean), &|s| fmt(s.mean));
-        line("SD", &|k| format!("{:.2}", table.rows[k].sd), &|s| fmt(s.sd));
-        line("failed", &|k| format!("{} / 10", table.rows[k].failed), &|s| format!("{} / {}", s.failed, s.runs));
+        line("max", &|k| format!("{:.0}", table.rows[k].max), &|s| {
+            fmt(s.max)
+        });
+        line("min", &|k| format!("{:.0}", table.rows[k].min), &|s| {
+            fmt(s.min)
+        });
+        line("mean", &|k| format!("{:.1}", table.rows[k].mean), &|s| {
+            fmt(s.mean)
+        });
+        line(
+            "SD",
+            &|k| format!("{:.2}", table.rows[k].sd),
+            &|s| fmt(s.sd),
+        );
+        line(
+            "failed",
+            &|k| format!("{} / 10", table.rows[k].failed),
+            &|s| format!("{} / {}", s.failed, s.runs),
+        );
         println!();
     }
     println!("| method | mean steps (successes) | failed | median (censored) | mean, failures at {} | team path (successes) |", r.cap);
