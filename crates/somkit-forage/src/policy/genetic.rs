@@ -95,8 +95,14 @@ pub struct Genetic {
     params: GeneticParams,
     streams: GaStreams,
     memory: DispersionMemory,
+    /// Fitness of every code of the current step (teams of up to [`MEMO_GENES`] robots).
+    memo: Vec<f64>,
     diagnostics: Diagnostics,
 }
+
+/// Teams up to this size keep every evaluated code's fitness for the step (8^4 = 4096
+/// entries): a GA run evaluates 820 chromosomes, of at most 512 distinct ones for 3 robots.
+const MEMO_GENES: usize = 4;
 
 /// One robot's eight candidate moves, read once per step.
 #[derive(Debug, Clone, Copy)]
@@ -111,10 +117,12 @@ struct Candidate {
 /// The tables one step's fitness evaluations read.
 struct StepTables {
     candidates: Vec<[Candidate; 8]>,
+    /// For each pair a < b of working robots (in order), the distance between their
+    /// candidate cells for every pair of genes, at `8·d_a + d_b`.
+    pair_distances: Vec<[f64; 64]>,
     centre: f64,
     width: f64,
     diagonal: f64,
-    districts: usize,
 }
 
 impl Genetic {
@@ -134,6 +142,7 @@ impl Genetic {
                 chaos,
             },
             memory,
+            memo: Vec::new(),
             diagnostics: Diagnostics::default(),
         })
     }
@@ -162,7 +171,7 @@ impl Genetic {
         let ws = obs.workspace();
         let districts = obs.districts();
         let p0 = ws.centre();
-        let candidates = working
+        let candidates: Vec<[Candidate; 8]> = working
             .iter()
             .map(|&i| {
                 Dir8::ALL.map(|d| {
@@ -182,14 +191,32 @@ impl Genetic {
             })
             .collect();
         let (centre, width) = self.memory.centre_width();
+        let pair_distances = pair_distances(&candidates);
         StepTables {
             candidates,
+            pair_distances,
             centre,
             width,
             diagonal: ws.diagonal(),
-            districts: districts.count(),
         }
     }
+}
+
+fn pair_distances(candidates: &[[Candidate; 8]]) -> Vec<[f64; 64]> {
+    let n = candidates.len();
+    let mut out = Vec::with_capacity(n * n.saturating_sub(1) / 2);
+    for a in 0..n {
+        for b in a + 1..n {
+            let mut table = [0.0; 64];
+            for (k, d) in table.iter_mut().enumerate() {
+                *d = candidates[a][k / 8]
+                    .cell
+                    .distance(candidates[b][k % 8].cell);
+            }
+            out.push(table);
+        }
+    }
+    out
 }
 
 /// PCGA's fitness, eqs. (4)–(6).
@@ -207,17 +234,17 @@ fn plain_fitness(t: &StepTables, code: u64) -> f64 {
 /// FCGA's fitness, eq. (18), and its fuzzy terms.
 fn fuzzy_fitness(t: &StepTables, f: &FuzzyParams, code: u64) -> (f64, FuzzyTerms) {
     let n = t.candidates.len();
-    let mut picked = [t.candidates[0][0]; MAX_GENES];
     let mut codes = [0u8; MAX_GENES];
-    for i in 0..n {
-        codes[i] = ((code >> (3 * i)) & 7) as u8;
-        picked[i] = t.candidates[i][codes[i] as usize];
+    for (i, c) in codes.iter_mut().enumerate().take(n) {
+        *c = ((code >> (3 * i)) & 7) as u8;
     }
-    let picked = &picked[..n];
+    let pick = |i: usize| &t.candidates[i][codes[i] as usize];
     let mut pair_sum = 0.0;
+    let mut pair = 0;
     for a in 0..n {
         for b in a + 1..n {
-            pair_sum += picked[a].cell.distance(picked[b].cell);
+            pair_sum += t.pair_distances[pair][8 * codes[a] as usize + codes[b] as usize];
+            pair += 1;
         }
     }
     let delta = if n < 2 {
@@ -225,15 +252,23 @@ fn fuzzy_fitness(t: &StepTables, f: &FuzzyParams, code: u64) -> (f64, FuzzyTerms
     } else {
         pair_sum / ((n * (n - 1) / 2) as f64) / t.diagonal
     };
-    let mut districts = [0usize; MAX_GENES];
-    for (d, p) in districts.iter_mut().zip(picked) {
-        *d = p.district;
+    let mut per_district = [0u8; 64];
+    let mut most = 0;
+    let (mut field, mut penalty, mut to_centre) = (0.0, 0.0, 0.0);
+    for i in 0..n {
+        let p = pick(i);
+        let slot = &mut per_district[p.district.min(63)];
+        *slot += 1;
+        most = most.max(*slot);
+        field += p.field;
+        penalty += p.penalty;
+        to_centre += p.to_centre;
     }
     let terms = FuzzyTerms {
         u1: fuzzy::u1(delta, t.centre, t.width, n, f.one_sided_u1),
         u2: fuzzy::u2(&codes[..n], f.circular_u2),
-        u3: fuzzy::u3(&districts[..n], t.districts),
-        u4: fuzzy::u4(picked.iter().map(|p| p.to_centre)),
+        u3: n as f64 / f64::from(most),
+        u4: fuzzy::u4([to_centre]),
     };
     let scale = terms.u1 * terms.u2 * terms.u3;
     let pull = if f.pull_only_together && terms.u3 != 1.0 {
@@ -241,16 +276,11 @@ fn fuzzy_fitness(t: &StepTables, f: &FuzzyParams, code: u64) -> (f64, FuzzyTerms
     } else {
         f.w2 * terms.u4
     };
-    let value = picked
-        .iter()
-        .map(|p| {
-            if f.penalty_outside {
-                scale * p.field - p.penalty + pull
-            } else {
-                scale * (p.field - p.penalty) + pull
-            }
-        })
-        .sum();
+    let value = if f.penalty_outside {
+        scale * field - penalty + n as f64 * pull
+    } else {
+        scale * (field - penalty) + n as f64 * pull
+    };
     (value, terms)
 }
 
@@ -280,9 +310,23 @@ impl Policy for Genetic {
         self.memory.push(fuzzy::dispersion(&here, &obs.workspace()));
         let tables = self.tables(obs, &working);
         let fuzzy = self.params.fuzzy.clone();
-        let mut fitness = |code: u64| match &fuzzy {
-            Some(f) => fuzzy_fitness(&tables, f, code).0,
-            None => plain_fitness(&tables, code),
+        let memo = &mut self.memo;
+        memo.clear();
+        if working.len() <= MEMO_GENES {
+            memo.resize(1 << (3 * working.len()), f64::NAN);
+        }
+        let mut fitness = |code: u64| {
+            if let Some(&known) = memo.get(code as usize).filter(|v| !v.is_nan()) {
+                return known;
+            }
+            let value = match &fuzzy {
+                Some(f) => fuzzy_fitness(&tables, f, code).0,
+                None => plain_fitness(&tables, code),
+            };
+            if let Some(slot) = memo.get_mut(code as usize) {
+                *slot = value;
+            }
+            value
         };
         let out = evolve(
             &self.params.ga,
