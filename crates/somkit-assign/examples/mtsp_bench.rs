@@ -2,10 +2,10 @@
 //!
 //! ```text
 //! cargo run --release -p somkit-assign --example mtsp_bench -- [--suite set1|set2|necula]...
-//!     [--time S] [--seed S] [--methods a,b,..] [--only NAME] [--out FILE.md]
+//!     [--time S] [--seed S] [--methods a,b,..] [--only NAME] [--max-nodes N] [--out FILE.md]
 //! ```
 //! Suites: `set1` (the 41 min-max instances of Set I), `set2` (Set II instances up to
-//! 2,392 nodes, min-max), `necula` (min-sum with route-size bounds: eil51, berlin52, eil76,
+//! `--max-nodes`, default 2,392, min-max), `necula` (min-sum with route-size bounds: eil51, berlin52, eil76,
 //! rat99 with 2, 3, 5, 7 salesmen). The data is read from `$SOMKIT_MTSP_DATA` or
 //! `../shared/data/mtsp` beside the repository. Tables go to stdout (and `--out`).
 
@@ -36,6 +36,7 @@ struct Options {
     seed: u64,
     methods: Vec<Method>,
     only: Option<String>,
+    max_nodes: usize,
     out: Option<String>,
 }
 
@@ -46,6 +47,7 @@ fn options() -> Options {
         seed: 0,
         methods: Method::ALL.to_vec(),
         only: None,
+        max_nodes: 2392,
         out: None,
     };
     let mut args = std::env::args().skip(1);
@@ -62,6 +64,7 @@ fn options() -> Options {
                     .collect()
             }
             "--only" => o.only = Some(value()),
+            "--max-nodes" => o.max_nodes = value().parse().expect("--max-nodes N"),
             "--out" => o.out = Some(value()),
             other => panic!("unknown argument {other}"),
         }
@@ -79,7 +82,7 @@ fn main() {
     };
     let mut report = String::new();
     for suite in &o.suites {
-        let (objective, rows) = suite_rows(&dir, suite);
+        let (objective, rows) = suite_rows(&dir, suite, o.max_nodes);
         let rows: Vec<Row> = rows
             .into_iter()
             .filter(|r| {
@@ -97,14 +100,14 @@ fn main() {
     }
 }
 
-fn suite_rows(dir: &std::path::Path, suite: &str) -> (Objective, Vec<Row>) {
+fn suite_rows(dir: &std::path::Path, suite: &str, max_nodes: usize) -> (Objective, Vec<Row>) {
     match suite {
         "set1" | "set2" => {
             let files = mtsp_data::mils_instances(dir);
             let set = if suite == "set1" { "I" } else { "II" };
             let rows = mtsp_data::minmax_rows(dir)
                 .into_iter()
-                .filter(|r| r.set == set && (set == "I" || r.nodes <= 2392))
+                .filter(|r| r.set == set && (set == "I" || r.nodes <= max_nodes))
                 .map(|r| Row {
                     inst: mtsp_data::mils_instance(&files, &r.instance, r.m),
                     instance: r.instance,

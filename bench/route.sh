@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The routing bench: every method on the public mTSP benchmarks against their best-known
+# values (see bench/README.md, "Routing on the mTSP benchmarks").
+#
+#   bash bench/route.sh [OUT_DIR] [SECONDS]     # default /tmp/somkit-route, 10 s
+#
+# Reads the data from $SOMKIT_MTSP_DATA or ../shared/data/mtsp beside the repository.
+# Writes OUT_DIR/{set1,necula,set2}.md (tables) and .log (one line per run), and the load
+# before and after. One core; about an hour in all on an idle machine.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-/tmp/somkit-route}
+secs=${2:-10}
+mkdir -p "$out"
+cargo build --release -q -p somkit-assign --example mtsp_bench
+bin=target/release/examples/mtsp_bench
+uptime | tee "$out/uptime-start.txt"
+# Set I (41 rows), every method, min-max.
+"$bin" --suite set1 --time "$secs" --out "$out/set1.md" 2> "$out/set1.log"
+# Necula's min-sum variant with route-size bounds (16 rows), every method.
+"$bin" --suite necula --time "$secs" --out "$out/necula.md" 2> "$out/necula.log"
+# Set II up to 1,655 nodes (12 rows): the K·M-neuron SOM is left out, its epochs cost
+# O(m·n²) and take minutes there.
+"$bin" --suite set2 --max-nodes 1655 --time "$secs" \
+    --methods baseline,descent,som-ring,som-ring+ls --out "$out/set2.md" 2> "$out/set2.log"
+uptime | tee "$out/uptime-end.txt"
+cat "$out/set1.md" "$out/necula.md" "$out/set2.md"
