@@ -2,8 +2,11 @@
 //!
 //! ```text
 //! cargo run --release -p somkit-assign --example mtsp_bench -- [--suite set1|set2|necula]...
-//!     [--time S] [--seed S] [--methods a,b,..] [--only NAME] [--max-nodes N] [--out FILE.md]
+//!     [--time S] [--cpu] [--seed S] [--methods a,b,..] [--only NAME] [--max-nodes N]
+//!     [--out FILE.md]
 //! ```
+//! `--time` is the baseline's budget per instance, wall-clock, or with `--cpu` the
+//! process's CPU time (on a loaded machine, the computing time a quiet one would give).
 //! Suites: `set1` (the 41 min-max instances of Set I), `set2` (Set II instances up to
 //! `--max-nodes`, default 2,392, min-max), `necula` (min-sum with route-size bounds: eil51, berlin52, eil76,
 //! rat99 with 2, 3, 5, 7 salesmen). The data is read from `$SOMKIT_MTSP_DATA` or
@@ -37,6 +40,7 @@ struct Options {
     methods: Vec<Method>,
     only: Option<String>,
     max_nodes: usize,
+    cpu: bool,
     out: Option<String>,
 }
 
@@ -48,6 +52,7 @@ fn options() -> Options {
         methods: Method::ALL.to_vec(),
         only: None,
         max_nodes: 2392,
+        cpu: false,
         out: None,
     };
     let mut args = std::env::args().skip(1);
@@ -64,6 +69,7 @@ fn options() -> Options {
                     .collect()
             }
             "--only" => o.only = Some(value()),
+            "--cpu" => o.cpu = true,
             "--max-nodes" => o.max_nodes = value().parse().expect("--max-nodes N"),
             "--out" => o.out = Some(value()),
             other => panic!("unknown argument {other}"),
@@ -182,19 +188,24 @@ fn gap(value: f64, best: f64) -> f64 {
 fn run_suite(suite: &str, objective: Objective, rows: &[Row], o: &Options) -> String {
     let params = RunParams {
         objective,
-        budget: Budget::time(Duration::from_secs_f64(o.time)),
+        budget: if o.cpu {
+            Budget::cpu_time(Duration::from_secs_f64(o.time))
+        } else {
+            Budget::time(Duration::from_secs_f64(o.time))
+        },
         seed: o.seed,
     };
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "\n### {suite}: {} ({} rows, baseline {} s per instance, seed {})\n",
+        "\n### {suite}: {} ({} rows, baseline {} s of {} time per instance, seed {})\n",
         match objective {
             Objective::MinMax => "min-max",
             Objective::TotalLength => "min-sum",
         },
         rows.len(),
         o.time,
+        if o.cpu { "CPU" } else { "wall-clock" },
         o.seed
     );
     let mut head = String::from("| instance | m | n | best known |");

@@ -421,12 +421,21 @@ fn results_are_deterministic_for_a_seed() {
             search::Budget::time(std::time::Duration::from_millis(150)),
         )
         .with_seed(4);
-        let t = search::solve(&inst, &timed).unwrap();
-        let counted = search::SearchParams {
-            budget: search::Budget::iterations(t.iterations),
-            ..timed
-        };
-        assert_eq!(search::solve(&inst, &counted).unwrap().routes, t.routes);
+        for budget in [
+            timed.budget,
+            search::Budget::cpu_time(timed.budget.time.unwrap()),
+        ] {
+            let p = search::SearchParams {
+                budget,
+                ..timed.clone()
+            };
+            let t = search::solve(&inst, &p).unwrap();
+            let counted = search::SearchParams {
+                budget: search::Budget::iterations(t.iterations),
+                ..timed.clone()
+            };
+            assert_eq!(search::solve(&inst, &counted).unwrap().routes, t.routes);
+        }
     }
 }
 
@@ -442,6 +451,7 @@ fn bad_search_parameters_are_refused() {
     let none = search::Budget {
         iterations: None,
         time: None,
+        clock: search::Clock::Wall,
     };
     let p = search::SearchParams::new(Objective::MinMax, none);
     assert!(matches!(

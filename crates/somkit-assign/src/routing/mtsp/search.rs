@@ -16,9 +16,10 @@
 //! **Determinism.** Every random choice comes from one ChaCha8 stream seeded by
 //! [`SearchParams::seed`], and nothing depends on the clock but the decision to stop, so
 //! the k-th iteration is the same in every run with that seed. With an iteration budget the
-//! whole result is reproducible; with a time budget only the sequence is, and the result
-//! is that of the iteration count reached ([`SearchOutcome::iterations`]): rerunning with
-//! [`Budget::iterations`] set to it gives the same solution.
+//! whole result is reproducible; with a time budget (wall clock, or the process's CPU
+//! time, [`Clock`]) only the sequence is, and the result is that of the iteration count
+//! reached ([`SearchOutcome::iterations`]): rerunning with [`Budget::iterations`] set to it
+//! gives the same solution.
 
 use std::time::{Duration, Instant};
 
@@ -39,8 +40,20 @@ use crate::routing::Objective;
 pub struct Budget {
     /// Most ruin-and-recreate iterations.
     pub iterations: Option<u64>,
-    /// Most wall-clock time for the whole solve (construction included).
+    /// Most time for the whole solve (construction included), read on `clock`.
     pub time: Option<Duration>,
+    /// The clock `time` is read on.
+    pub clock: Clock,
+}
+
+/// The clock of a time budget.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Clock {
+    /// Wall-clock time.
+    Wall,
+    /// CPU time of the whole process (every thread of it; Unix only): on a loaded machine
+    /// it gives the search the computing time a quiet machine's wall clock would.
+    Process,
 }
 
 impl Budget {
@@ -49,6 +62,7 @@ impl Budget {
         Budget {
             iterations: Some(n),
             time: None,
+            clock: Clock::Wall,
         }
     }
 
@@ -57,6 +71,66 @@ impl Budget {
         Budget {
             iterations: None,
             time: Some(d),
+            clock: Clock::Wall,
+        }
+    }
+
+    /// A budget of process CPU time (see [`Clock::Process`]).
+    pub fn cpu_time(d: Duration) -> Self {
+        Budget {
+            clock: Clock::Process,
+            ..Budget::time(d)
+        }
+    }
+}
+
+/// The CPU time this process has used, or `None` where the clock cannot be read.
+fn process_time() -> Option<Duration> {
+    #[cfg(unix)]
+    {
+        let mut ts = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: `ts` is a valid, writable timespec that outlives the call, and
+        // clock_gettime only writes into it.
+        let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) };
+        (rc == 0).then(|| Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32))
+    }
+    #[cfg(not(unix))]
+    {
+        None
+    }
+}
+
+/// Reads the budget's clock: time since the start of the solve.
+struct Stopwatch {
+    clock: Clock,
+    wall: Instant,
+    cpu: Duration,
+}
+
+impl Stopwatch {
+    fn start(clock: Clock) -> Result<Self> {
+        let cpu = match clock {
+            Clock::Wall => Duration::ZERO,
+            Clock::Process => process_time().ok_or(MtspError::InvalidParameter {
+                name: "budget clock",
+                value: "process".into(),
+                reason: "the process CPU clock cannot be read here",
+            })?,
+        };
+        Ok(Stopwatch {
+            clock,
+            wall: Instant::now(),
+            cpu,
+        })
+    }
+
+    fn elapsed(&self) -> Duration {
+        match self.clock {
+            Clock::Wall => self.wall.elapsed(),
+            Clock::Process => process_time().map_or(Duration::MAX, |t| t.saturating_sub(self.cpu)),
         }
     }
 }
@@ -164,12 +238,15 @@ pub struct SearchOutcome {
     pub iterations: u64,
     /// Wall-clock time of the whole solve.
     pub elapsed: Duration,
+    /// Time of the whole solve on the budget's clock.
+    pub clock_time: Duration,
 }
 
 /// Construction, local search and the iterated search within the budget.
 pub fn solve(inst: &MtspInstance, params: &SearchParams) -> Result<SearchOutcome> {
     params.check()?;
     let started = Instant::now();
+    let watch = Stopwatch::start(params.budget.clock)?;
     let nb = Neighbours::new(inst, params.neighbours);
     let routes = route_first_split(inst, params.objective, &nb);
     let constructed = evaluation(inst, &routes);
@@ -177,10 +254,9 @@ pub fn solve(inst: &MtspInstance, params: &SearchParams) -> Result<SearchOutcome
     descend(&mut t, &nb, None);
     let descended = evaluation(inst, &t.routes);
     let mut ils = Iterated::new(inst, params, t);
-    let deadline = params.budget.time.map(|d| started + d);
     let mut iterations = 0;
     while params.budget.iterations.is_none_or(|n| iterations < n)
-        && deadline.is_none_or(|d| Instant::now() < d)
+        && params.budget.time.is_none_or(|d| watch.elapsed() < d)
     {
         ils.step(&nb);
         iterations += 1;
@@ -193,6 +269,7 @@ pub fn solve(inst: &MtspInstance, params: &SearchParams) -> Result<SearchOutcome
         descended,
         iterations,
         elapsed: started.elapsed(),
+        clock_time: watch.elapsed(),
     })
 }
 
