@@ -2,8 +2,9 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{bail, Context, Result};
+use anyhow::{anyhow, bail, Context, Result};
 use clap::{Args, ValueEnum};
+use somkit::{MissingPolicy, Samples, Som, SomError};
 use somkit_assign::generate::Generator;
 use somkit_assign::som::KNeuronParams;
 use somkit_assign::Instance;
@@ -89,14 +90,12 @@ pub struct InputArgs {
 /// A checked description of how to load a data file.
 #[derive(Debug, Clone)]
 pub struct InputSpec {
-    /// The data file.
     pub path: PathBuf,
-    /// Options for the loader.
     pub options: LoadOptions,
     /// IDX labels file, if any.
     pub label_file: Option<PathBuf>,
-    /// Whether NaN values are missing values (else an error).
-    pub allow_missing: bool,
+    /// Whether NaN values are missing values (`--allow-missing`) or an error.
+    pub missing: MissingPolicy,
     /// Whether labels were asked for.
     pub wants_labels: bool,
     /// What `--header` said.
@@ -150,7 +149,11 @@ impl InputArgs {
             path: self.input.clone(),
             options,
             label_file: self.label_file.clone(),
-            allow_missing: self.allow_missing,
+            missing: if self.allow_missing {
+                MissingPolicy::Skip
+            } else {
+                MissingPolicy::Reject
+            },
             wants_labels: self.labels.is_some() || self.label_file.is_some(),
             header: self.header,
         })
@@ -158,7 +161,7 @@ impl InputArgs {
 }
 
 impl InputSpec {
-    /// Loads the data (and labels) and checks the values.
+    /// Loads the data (and labels); [`InputSpec::samples`] checks the values.
     pub fn load(&self) -> Result<Dataset> {
         let loaded = match &self.label_file {
             Some(labels) => {
@@ -166,37 +169,36 @@ impl InputSpec {
             }
             None => somkit_io::load(&self.path, &self.options),
         };
-        let data = match loaded {
-            Ok(d) => d,
-            Err(e) => {
-                let first_line = matches!(e.kind(), LoadErrorKind::NotANumber { line: 1, .. });
-                let text_column =
-                    matches!(e.kind(), LoadErrorKind::NotANumber { .. }) && !self.wants_labels;
-                let hint = if first_line && self.header == HeaderArg::No {
-                    " (line 1 looks like a header: give --header yes, or leave out --header no)"
-                } else if text_column {
-                    " (a text column? name it with --labels COL)"
-                } else {
-                    ""
-                };
-                return Err(anyhow::Error::new(e).context(format!("cannot load the data{hint}")));
-            }
-        };
-        let samples = if self.allow_missing {
-            somkit::Samples::with_missing(data.values(), data.dim())
-        } else {
-            somkit::Samples::new(data.values(), data.dim())
-        };
-        match samples {
-            Ok(_) => Ok(data),
-            Err(somkit::SomError::MissingValue { row, col }) => bail!(
+        loaded.map_err(|e| {
+            let first_line = matches!(e.kind(), LoadErrorKind::NotANumber { line: 1, .. });
+            let text_column =
+                matches!(e.kind(), LoadErrorKind::NotANumber { .. }) && !self.wants_labels;
+            let hint = if first_line && self.header == HeaderArg::No {
+                " (line 1 looks like a header: give --header yes, or leave out --header no)"
+            } else if text_column {
+                " (a text column? name it with --labels COL)"
+            } else {
+                ""
+            };
+            anyhow::Error::new(e).context(format!("cannot load the data{hint}"))
+        })
+    }
+
+    /// The loaded values as checked samples, under the `--allow-missing` policy.
+    pub fn samples<'a>(&self, data: &'a Dataset) -> Result<Samples<'a>> {
+        Samples::checked(data.values(), data.dim(), self.missing).map_err(|e| match e {
+            SomError::MissingValue { row, col } => anyhow!(
                 "bad values in {}: sample {row}, feature {col} (both counted from 0) is NaN, a missing value; give --allow-missing to train with missing values",
                 self.path.display()
             ),
-            Err(e) => Err(anyhow::Error::new(e)
-                .context(format!("bad values in {}", self.path.display()))),
-        }
+            e => anyhow::Error::new(e).context(format!("bad values in {}", self.path.display())),
+        })
     }
+}
+
+/// Loads a model with a clear error.
+pub fn load_model(path: &Path) -> Result<Som> {
+    Som::load(path).with_context(|| format!("cannot load the model {}", path.display()))
 }
 
 /// Where an assignment instance comes from.

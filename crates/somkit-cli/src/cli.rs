@@ -6,17 +6,17 @@ use clap::{Parser, Subcommand};
 use crate::commands::{
     assign, classify, colors, digits, enumerate, map, reproduce, simulate, train,
 };
+use crate::distributed;
+use crate::training::TrainPlan;
 
 /// Self-organizing maps and SOM-based multi-robot task assignment.
 #[derive(Parser, Debug)]
 #[command(name = "somkit", version, propagate_version = true)]
 pub struct Cli {
-    /// The job to run.
     #[command(subcommand)]
     pub command: Command,
 }
 
-/// The subcommands.
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Train a map on a data file; write the model, metrics.json and pictures.
@@ -43,6 +43,7 @@ impl Command {
     /// Runs the subcommand.
     pub fn run(self) -> Result<()> {
         match self {
+            Command::Train(a) if a.distributed => distributed::run(|| TrainPlan::from_args(a)),
             Command::Train(a) => train::run(a),
             Command::Map(a) => map::run(a),
             Command::Classify(a) => classify::run(a),
@@ -53,5 +54,30 @@ impl Command {
             Command::Simulate(a) => simulate::run(a),
             Command::Reproduce(a) => reproduce::run(a),
         }
+    }
+}
+
+#[cfg(all(test, not(feature = "mpi")))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn without_the_mpi_feature_distributed_says_how_to_get_it() {
+        let cli = Cli::try_parse_from([
+            "somkit",
+            "train",
+            "--input",
+            "data.npy",
+            "--rows",
+            "2",
+            "--cols",
+            "2",
+            "--mode",
+            "batch",
+            "--distributed",
+        ])
+        .unwrap();
+        let e = cli.command.run().unwrap_err().to_string();
+        assert!(e.contains("--features mpi"), "{e}");
     }
 }

@@ -33,18 +33,6 @@ pub struct Colours {
     pub values: Vec<f32>,
 }
 
-impl Colours {
-    /// Number of colours.
-    pub fn len(&self) -> usize {
-        self.names.len()
-    }
-
-    /// Whether there are none.
-    pub fn is_empty(&self) -> bool {
-        self.names.is_empty()
-    }
-}
-
 /// The MNIST sample split into training and test digits.
 #[derive(Debug, Clone)]
 pub struct Mnist {
@@ -109,11 +97,6 @@ impl DataDir {
         out.push(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data"));
         out.push(PathBuf::from("data"));
         out
-    }
-
-    /// The folder.
-    pub fn root(&self) -> &Path {
-        &self.root
     }
 
     /// The 5 greys of the report's Table 3.1.

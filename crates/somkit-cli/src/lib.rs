@@ -18,22 +18,27 @@
 //! each file atomically (a temporary file in the same folder, then renamed), prints a table
 //! or, with `--json`, one JSON object on standard output, and reports errors as one line
 //! with their causes.
-#![deny(missing_docs)]
+//!
+//! The modules are the binary's own: only [`main_with_args`] and [`interrupt`] are used
+//! from outside. `commands/` holds one module per subcommand (its flags, its plan, its
+//! run); the experiments several commands share sit below it in `experiments/`, and
+//! training, shared by `train` and its distributed form, in `training/`.
 
-pub mod args;
-pub mod checkpoint;
-pub mod cli;
-pub mod commands;
-pub mod datasets;
-pub mod distributed;
+mod args;
+mod checkpoint;
+mod cli;
+mod commands;
+mod datasets;
+mod distributed;
+mod experiments;
 pub mod interrupt;
-pub mod memory;
-pub mod output;
-pub mod pictures;
-pub mod progress;
-pub mod report;
-pub mod table;
-pub mod training;
+mod markdown;
+mod memory;
+mod output;
+mod pictures;
+mod progress;
+mod table;
+mod training;
 
 use std::ffi::OsString;
 use std::process::ExitCode;

@@ -22,10 +22,13 @@
 //! there because `MemAvailable` counts page cache the kernel may not give back in time: an
 //! allocation of all of it can still meet the out-of-memory killer.
 
+use std::collections::HashSet;
 use std::path::Path;
 
-use anyhow::{bail, Result};
-use somkit::{Grid, Init, Mode, SomError};
+use anyhow::{bail, Context, Result};
+use somkit::{Grid, Init, Mode, Samples, SomError};
+
+use crate::training::TrainPlan;
 
 /// The program itself, its threads' stacks and its small buffers (bytes).
 pub const BASE_BYTES: u128 = 64 << 20;
@@ -54,15 +57,10 @@ pub struct TrainingMemory {
 /// The shape of a training run, as far as memory goes.
 #[derive(Debug, Clone, Copy)]
 pub struct RunShape<'a> {
-    /// The grid.
     pub grid: Grid,
-    /// Dimension of the samples.
     pub dim: usize,
-    /// Number of samples.
     pub samples: usize,
-    /// Online or batch.
     pub mode: Mode,
-    /// The initialisation.
     pub init: &'a Init,
     /// Whether values may be missing (counts per component in batch training).
     pub missing: bool,
@@ -124,6 +122,48 @@ impl TrainingMemory {
         }
         Ok(())
     }
+}
+
+/// What a run needs beside the single-process estimate for its samples (a distributed
+/// rank's second sum buffer and broadcast copy, rank 0's draw over all rows), in bytes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Extra {
+    /// Added to every epoch's buffers.
+    pub epoch: u128,
+    /// Added to the initialisation's buffers.
+    pub init: u128,
+}
+
+/// Refuses, before anything large is allocated, a run of `plan` on `samples` (with
+/// `labels` to vote, drawing the pictures when `pictures`) whose training needs more than
+/// the memory limit, `extra` included; returns the limit.
+pub fn check_training(
+    plan: &TrainPlan,
+    samples: &Samples,
+    labels: Option<&[String]>,
+    pictures: bool,
+    extra: Extra,
+) -> Result<u128> {
+    let shape = RunShape {
+        grid: plan.grid,
+        dim: samples.dim(),
+        samples: samples.len(),
+        mode: plan.config.mode,
+        init: &plan.init,
+        missing: samples.has_missing(),
+        classes: labels.map_or(0, |l| l.iter().collect::<HashSet<_>>().len()),
+        pictures,
+    };
+    let mut need = TrainingMemory::estimate(&shape);
+    need.epoch += extra.epoch;
+    need.init += extra.init;
+    let limit = limit(plan.memory_limit);
+    need.check(&shape, limit)
+        .with_context(|| match plan.memory_limit {
+            Some(_) => "not enough memory for this map (the limit is --memory-limit)",
+            None => "not enough memory for this map (the limit is 90 % of the available memory; see --memory-limit)",
+        })?;
+    Ok(limit)
 }
 
 /// Share of the available memory a run may plan to use, in percent.

@@ -47,6 +47,15 @@ pub fn print_json<T: Serialize + ?Sized>(value: &T) {
     print!("{}", json_text(value));
 }
 
+/// A CSV cell, quoted when needed.
+pub fn csv_cell(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
 /// A folder results are written to; created when the first file is written, so a run that
 /// fails early leaves nothing behind.
 #[derive(Debug, Clone)]
@@ -64,7 +73,6 @@ impl OutDir {
         }
     }
 
-    /// The folder.
     pub fn root(&self) -> &Path {
         &self.root
     }

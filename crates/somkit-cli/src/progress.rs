@@ -98,11 +98,6 @@ impl Bar {
         self.pb.set_length(total);
     }
 
-    /// Sets the text beside the bar.
-    pub fn message(&mut self, text: impl Into<String>) {
-        self.pb.set_message(text.into());
-    }
-
     /// Shows the epoch beside the task's name.
     pub fn epoch(&mut self, epoch: usize, epochs: usize) {
         self.pb

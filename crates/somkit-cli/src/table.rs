@@ -26,16 +26,6 @@ impl Table {
         self
     }
 
-    /// Number of rows (without the header).
-    pub fn len(&self) -> usize {
-        self.rows.len()
-    }
-
-    /// Whether the table has no rows.
-    pub fn is_empty(&self) -> bool {
-        self.rows.is_empty()
-    }
-
     /// The table in GitHub Markdown.
     pub fn markdown(&self) -> String {
         let esc = |s: &str| s.replace('|', "\\|");

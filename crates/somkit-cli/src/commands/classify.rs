@@ -2,17 +2,15 @@
 //! sample's best-matching unit, else of the nearest labelled unit), with the accuracy and
 //! confusion matrix when the input carries the true labels.
 
-use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use serde_json::json;
-use somkit::Samples;
 
-use crate::args::{Common, InputArgs};
-use crate::commands::map::{csv_cell, load_model};
-use crate::output::{print_json, OutDir};
+use crate::args::{load_model, Common, InputArgs};
+use crate::experiments::classification::{accuracy, confusion};
+use crate::output::{csv_cell, print_json, OutDir};
 use crate::progress::Progress;
 use crate::table::{num, Table};
 
@@ -30,27 +28,6 @@ pub struct ClassifyArgs {
     pub common: Common,
 }
 
-/// Share of equal entries.
-pub fn accuracy(predicted: &[String], truth: &[String]) -> f64 {
-    let hits = predicted.iter().zip(truth).filter(|(p, t)| p == t).count();
-    hits as f64 / predicted.len().max(1) as f64
-}
-
-/// Confusion counts: truth → predicted → count.
-pub fn confusion(
-    predicted: &[String],
-    truth: &[String],
-) -> BTreeMap<String, BTreeMap<String, u64>> {
-    let mut m: BTreeMap<String, BTreeMap<String, u64>> = BTreeMap::new();
-    for (p, t) in predicted.iter().zip(truth) {
-        *m.entry(t.clone())
-            .or_default()
-            .entry(p.clone())
-            .or_default() += 1;
-    }
-    m
-}
-
 /// Runs `somkit classify`.
 pub fn run(args: ClassifyArgs) -> Result<()> {
     let spec = args.input.spec()?;
@@ -63,11 +40,7 @@ pub fn run(args: ClassifyArgs) -> Result<()> {
         );
     }
     let data = spec.load()?;
-    let samples = if spec.allow_missing {
-        Samples::with_missing(data.values(), data.dim())?
-    } else {
-        Samples::new(data.values(), data.dim())?
-    };
+    let samples = spec.samples(&data)?;
     let predicted = som
         .classify(&samples)
         .with_context(|| format!("cannot classify {}", spec.path.display()))?;

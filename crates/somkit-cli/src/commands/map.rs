@@ -6,10 +6,9 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::Args;
 use serde::Serialize;
-use somkit::{Samples, Som};
 
-use crate::args::{Common, InputArgs};
-use crate::output::{print_json, OutDir};
+use crate::args::{load_model, Common, InputArgs};
+use crate::output::{csv_cell, print_json, OutDir};
 use crate::progress::Progress;
 
 /// Flags of `somkit map`.
@@ -44,11 +43,6 @@ pub struct Mapped {
     pub label: Option<String>,
 }
 
-/// Loads a model with a clear error.
-pub fn load_model(path: &std::path::Path) -> Result<Som> {
-    Som::load(path).with_context(|| format!("cannot load the model {}", path.display()))
-}
-
 /// The mapped samples as CSV text.
 pub fn csv_text(rows: &[Mapped]) -> String {
     let labelled = rows.iter().any(|r| r.label.is_some());
@@ -71,26 +65,13 @@ pub fn csv_text(rows: &[Mapped]) -> String {
     s
 }
 
-/// A CSV cell, quoted when needed.
-pub fn csv_cell(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
 /// Runs `somkit map`.
 pub fn run(args: MapArgs) -> Result<()> {
     let spec = args.input.spec()?;
     let progress = Progress::new(args.common.quiet);
     let som = load_model(&args.model)?;
     let data = spec.load()?;
-    let samples = if spec.allow_missing {
-        Samples::with_missing(data.values(), data.dim())?
-    } else {
-        Samples::new(data.values(), data.dim())?
-    };
+    let samples = spec.samples(&data)?;
     let bmus = som
         .bmus(&samples)
         .with_context(|| format!("cannot map {} onto the model", spec.path.display()))?;

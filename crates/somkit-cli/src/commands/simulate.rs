@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::json;
-use somkit_assign::simulate::{compare, Event, Scenario, SimulationResult, Status};
+use somkit_assign::simulate::{compare, Comparison, Event, Scenario, SimulationResult, Status};
 use somkit_assign::Point;
 use somkit_viz::{draw_assignment, AssignmentOptions};
 
@@ -86,25 +86,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
             .unwrap_or_else(|| PathBuf::from("out/simulate")),
         args.svg,
     );
-    out.write("scenario.json", scenario.to_json().as_bytes())?;
-    let mut files = vec!["scenario.json".to_string()];
-    for (r, stem) in results.iter().zip(STEMS) {
-        let name = format!("simulation_{stem}.json");
-        out.write_json(&name, r)?;
-        files.push(name);
-        files.push(draw_trajectories(&out, stem, &scenario, r)?);
-    }
-    let which = args.animate as usize;
-    if args.frames > 0 {
-        files.extend(animate(
-            &out,
-            STEMS[which],
-            &scenario,
-            &results[which],
-            args.frames,
-            &progress,
-        )?);
-    }
+    let files = write_runs(&out, &args, &scenario, &results, &progress)?;
     let obj = json!({
         "scenario": scenario.name,
         "file": args.scenario.display().to_string(),
@@ -120,6 +102,45 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         print_json(&obj);
         return Ok(());
     }
+    print!("{}", runs_table(&comparison));
+    print!("\n{}", gaps_table(&comparison));
+    progress.note(format!("wrote {}", out.root().display()));
+    Ok(())
+}
+
+/// Writes the scenario, each planner's run and trajectories, and the animation; returns
+/// the files written.
+fn write_runs(
+    out: &OutDir,
+    args: &SimulateArgs,
+    scenario: &Scenario,
+    results: &[SimulationResult],
+    progress: &Progress,
+) -> Result<Vec<String>> {
+    out.write("scenario.json", scenario.to_json().as_bytes())?;
+    let mut files = vec!["scenario.json".to_string()];
+    for (r, stem) in results.iter().zip(STEMS) {
+        let name = format!("simulation_{stem}.json");
+        out.write_json(&name, r)?;
+        files.push(name);
+        files.push(draw_trajectories(out, stem, scenario, r)?);
+    }
+    let which = args.animate as usize;
+    if args.frames > 0 {
+        files.extend(animate(
+            out,
+            STEMS[which],
+            scenario,
+            &results[which],
+            args.frames,
+            progress,
+        )?);
+    }
+    Ok(files)
+}
+
+/// One row per planner.
+fn runs_table(comparison: &Comparison) -> Table {
     let mut t = Table::new([
         "planner",
         "status",
@@ -142,7 +163,11 @@ pub fn run(args: SimulateArgs) -> Result<()> {
             r.plans.to_string(),
         ]);
     }
-    print!("{t}");
+    t
+}
+
+/// The SOM's gaps to each baseline.
+fn gaps_table(comparison: &Comparison) -> Table {
     let mut g = Table::new([
         "SOM against",
         "gap: total distance",
@@ -158,9 +183,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
             pct(gap.completion),
         ]);
     }
-    print!("\n{g}");
-    progress.note(format!("wrote {}", out.root().display()));
-    Ok(())
+    g
 }
 
 /// A run's end in words.
@@ -256,49 +279,13 @@ fn animate(
             .collect()
     };
     let dir = OutDir::new(out.path(&format!("frames_{stem}")), false);
-    let m = r.target_tracks.len();
     let mut bar = progress.bar(steps.len() as u64, "frames");
     let mut written = Vec::with_capacity(steps.len() + 1);
     let mut gif = GifWriter::new(FRAME_SIZE)?;
     for (i, &s) in steps.iter().enumerate() {
-        let robots: Vec<(f64, f64)> = r.trajectories.iter().map(|t| xy(&t[s])).collect();
-        let exists = |j: usize| r.target_tracks[j][s].is_some();
-        let open: Vec<usize> = (0..m)
-            .filter(|&j| exists(j) && r.done_at[j].is_none_or(|d| d > s))
-            .collect();
-        let shown: Vec<usize> = if !open.is_empty() {
-            open
-        } else if (0..m).any(exists) {
-            (0..m).filter(|&j| exists(j)).collect()
-        } else {
-            (0..m).collect()
-        };
-        let targets: Vec<(f64, f64)> = shown.iter().map(|&j| xy(&target_at(r, j, s))).collect();
-        let paths: Vec<Vec<(f64, f64)>> =
-            r.trajectories.iter().map(|t| polyline(&t[..=s])).collect();
-        let done = r
-            .done_at
-            .iter()
-            .filter(|d| d.is_some_and(|d| d <= s))
-            .count();
-        let broken = (0..scenario.robots.len())
-            .filter(|&k| {
-                scenario.events.iter().any(
-                    |e| matches!(e, Event::Breakdown { at, robots } if *at <= s && robots.contains(&k)),
-                )
-            })
-            .count();
+        let f = frame(scenario, r, s);
         let options = AssignmentOptions {
-            title: format!(
-                "{} · {} · step {s}: {done}/{m} targets done{}",
-                scenario.name,
-                r.planner,
-                if broken > 0 {
-                    format!(", {broken} broken")
-                } else {
-                    String::new()
-                }
-            ),
+            title: f.title,
             size: FRAME_SIZE,
             labels: false,
             max_legend_paths: 0,
@@ -306,7 +293,7 @@ fn animate(
         };
         let name = format!("frame_{i:04}");
         let png = dir.picture(&name, |p| {
-            draw_assignment(p, &robots, &targets, &[], &paths, &options)
+            draw_assignment(p, &f.robots, &f.targets, &[], &f.paths, &options)
         })?;
         let delay = if i + 1 == steps.len() { 150 } else { 8 };
         gif.add_png(&dir.path(&png), delay)?;
@@ -318,6 +305,62 @@ fn animate(
     write_atomic(&out.path(&name), &gif.finish()?)?;
     written.push(name);
     Ok(written)
+}
+
+/// What one animation frame shows.
+struct Frame {
+    robots: Vec<(f64, f64)>,
+    targets: Vec<(f64, f64)>,
+    paths: Vec<Vec<(f64, f64)>>,
+    title: String,
+}
+
+/// The run at `step`: the robots, the open targets (else those that exist, else all),
+/// the paths so far, and a title counting the targets done and the robots broken.
+fn frame(scenario: &Scenario, r: &SimulationResult, s: usize) -> Frame {
+    let m = r.target_tracks.len();
+    let robots: Vec<(f64, f64)> = r.trajectories.iter().map(|t| xy(&t[s])).collect();
+    let exists = |j: usize| r.target_tracks[j][s].is_some();
+    let open: Vec<usize> = (0..m)
+        .filter(|&j| exists(j) && r.done_at[j].is_none_or(|d| d > s))
+        .collect();
+    let shown: Vec<usize> = if !open.is_empty() {
+        open
+    } else if (0..m).any(exists) {
+        (0..m).filter(|&j| exists(j)).collect()
+    } else {
+        (0..m).collect()
+    };
+    let targets: Vec<(f64, f64)> = shown.iter().map(|&j| xy(&target_at(r, j, s))).collect();
+    let paths: Vec<Vec<(f64, f64)>> = r.trajectories.iter().map(|t| polyline(&t[..=s])).collect();
+    let done = r
+        .done_at
+        .iter()
+        .filter(|d| d.is_some_and(|d| d <= s))
+        .count();
+    let broken = (0..scenario.robots.len())
+        .filter(|&k| {
+            scenario.events.iter().any(
+                |e| matches!(e, Event::Breakdown { at, robots } if *at <= s && robots.contains(&k)),
+            )
+        })
+        .count();
+    let title = format!(
+        "{} · {} · step {s}: {done}/{m} targets done{}",
+        scenario.name,
+        r.planner,
+        if broken > 0 {
+            format!(", {broken} broken")
+        } else {
+            String::new()
+        }
+    );
+    Frame {
+        robots,
+        targets,
+        paths,
+        title,
+    }
 }
 
 /// An animated GIF built from PNG frames of one size.

@@ -35,7 +35,6 @@ impl Comm {
         self.rank
     }
 
-    /// Number of processes.
     pub fn size(&self) -> usize {
         self.size
     }

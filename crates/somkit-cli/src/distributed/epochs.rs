@@ -23,7 +23,6 @@ pub struct EpochSeconds {
 
 /// What every rank needs to train.
 pub struct Run<'a> {
-    /// The communicator.
     pub comm: &'a Comm,
     /// The checked trainer (the same on every rank).
     pub trainer: &'a Trainer,

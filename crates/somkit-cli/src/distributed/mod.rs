@@ -32,7 +32,7 @@
 
 use anyhow::Result;
 
-use crate::commands::train::TrainArgs;
+use crate::training::TrainPlan;
 
 #[cfg(feature = "mpi")]
 mod comm;
@@ -47,47 +47,17 @@ mod results;
 #[cfg(feature = "mpi")]
 mod slice;
 
-/// Runs `somkit train --distributed`.
+/// Runs `somkit train --distributed`. Every rank builds the plan with `make_plan` (its
+/// flags name files on its own machine) and the ranks compare what they found.
 #[cfg(feature = "mpi")]
-pub fn run(args: TrainArgs) -> Result<()> {
-    job::run(args)
+pub fn run(make_plan: impl FnOnce() -> Result<TrainPlan>) -> Result<()> {
+    job::run(make_plan)
 }
 
 /// Runs `somkit train --distributed`: without the `mpi` feature, an error saying so.
 #[cfg(not(feature = "mpi"))]
-pub fn run(_args: TrainArgs) -> Result<()> {
+pub fn run(_make_plan: impl FnOnce() -> Result<TrainPlan>) -> Result<()> {
     anyhow::bail!(
         "this somkit was built without MPI: rebuild it with `cargo build --release -p somkit-cli --features mpi` (needs an MPI library, e.g. libopenmpi-dev, and libclang) and start it with mpirun"
     )
-}
-
-#[cfg(all(test, not(feature = "mpi")))]
-mod tests {
-    use clap::Parser;
-
-    use crate::cli::{Cli, Command};
-
-    #[test]
-    fn without_the_feature_the_flag_says_how_to_get_it() {
-        let cli = Cli::try_parse_from([
-            "somkit",
-            "train",
-            "--input",
-            "data.npy",
-            "--rows",
-            "2",
-            "--cols",
-            "2",
-            "--mode",
-            "batch",
-            "--distributed",
-        ])
-        .unwrap();
-        let Command::Train(args) = cli.command else {
-            panic!("a train command");
-        };
-        assert!(args.distributed);
-        let e = super::run(args).unwrap_err().to_string();
-        assert!(e.contains("--features mpi"), "{e}");
-    }
 }

@@ -1,16 +1,10 @@
-//! After training: hit counts and label votes over all ranks, then rank 0 writes the
-//! model, `metrics.json` and the pictures, as a single-process `somkit train` does.
+//! After training: hit counts and label votes over all ranks, for rank 0 to write as a
+//! single-process `somkit train` does ([`crate::training::write_results`]).
 
 use anyhow::{Context, Result};
-use serde_json::{json, Value};
-use somkit::{LabelVotes, Quality, Samples, Som};
+use somkit::{LabelVotes, Samples, Som};
 
 use super::comm::Comm;
-use crate::commands::train::{TrainArgs, TrainPlan, MODEL_FILE};
-use crate::output::print_json;
-use crate::pictures;
-use crate::progress::Progress;
-use crate::table::{num, Table};
 
 /// Samples won per unit, on rank 0, and (with labels) the votes stored in rank 0's map.
 pub fn hits_and_votes(
@@ -78,126 +72,6 @@ fn decode(mut bytes: &[u8]) -> Vec<String> {
         bytes = &bytes[4 + len..];
     }
     out
-}
-
-/// What rank 0 writes beside the map.
-pub struct Summary<'a> {
-    /// The command line.
-    pub args: &'a TrainArgs,
-    /// The plan.
-    pub plan: &'a TrainPlan,
-    /// Samples won per unit, over all ranks.
-    pub hits: &'a [u64],
-    /// The final quality, over all ranks.
-    pub quality: Quality,
-    /// Rows of all ranks.
-    pub rows: usize,
-    /// Feature names, if the file has them.
-    pub feature_names: Option<&'a [String]>,
-    /// Codebook image shape.
-    pub image: Option<(usize, usize)>,
-    /// Extra entries of `metrics.json` (the run's history and the distributed facts).
-    pub metrics: Value,
-    /// Seconds spent training.
-    pub train_seconds: f64,
-}
-
-/// Writes the model, the pictures and `metrics.json`, and prints the summary (rank 0).
-pub fn write(som: &Som, s: &Summary, progress: &Progress) -> Result<()> {
-    let (args, plan) = (s.args, s.plan);
-    let out = &plan.out;
-    let mut files = Vec::new();
-    out.ensure()?;
-    som.save(out.path(MODEL_FILE))
-        .with_context(|| format!("cannot save the model in {}", out.root().display()))?;
-    files.push(MODEL_FILE.to_string());
-    if plan.pictures {
-        let names: Vec<String> = match s.feature_names {
-            Some(n) => n.to_vec(),
-            None => (0..som.dim()).map(|i| format!("feature {i}")).collect(),
-        };
-        files.push(pictures::u_matrix(out, "u_matrix", som, "U-matrix")?);
-        files.push(pictures::hit_counts(
-            out, "hit_map", som, s.hits, "Hit map",
-        )?);
-        files.push(pictures::component_planes(
-            out,
-            "component_planes",
-            som,
-            &names,
-            "Component planes",
-        )?);
-        if som.dim() == 3 {
-            let unit_labels = pictures::class_labels(som);
-            files.push(pictures::colour_map(
-                out,
-                "colour_map",
-                som,
-                &unit_labels,
-                "The map as colours",
-            )?);
-        }
-        if let Some(image) = s.image {
-            files.push(pictures::mosaic(out, "codebook", som, image, "Codebook")?);
-        }
-    }
-    let mut metrics = json!({
-        "quantization_error": s.quality.quantization_error,
-        "topographic_error": s.quality.topographic_error,
-        "loss": s.quality.loss,
-        "train_seconds": s.train_seconds,
-        "epochs": plan.config.epochs,
-        "samples": s.rows,
-        "dim": som.dim(),
-        "grid": {
-            "rows": plan.grid.rows(),
-            "cols": plan.grid.cols(),
-            "topology": args.topology,
-            "toroidal": plan.grid.is_toroidal(),
-        },
-        "mode": args.mode,
-        "seed": args.common.seed,
-        "labelled": som.labels().is_some(),
-        "model": MODEL_FILE,
-        "files": files,
-    });
-    if let (Some(m), Some(extra)) = (metrics.as_object_mut(), s.metrics.as_object()) {
-        m.extend(extra.clone());
-    }
-    out.write_json("metrics.json", &metrics)?;
-    if args.common.json {
-        print_json(&metrics);
-        return Ok(());
-    }
-    let mut t = Table::new(["measure", "value"]);
-    t.row(["samples".to_string(), s.rows.to_string()])
-        .row(["dimension".to_string(), som.dim().to_string()])
-        .row([
-            "map".to_string(),
-            format!(
-                "{} x {} {:?}",
-                plan.grid.rows(),
-                plan.grid.cols(),
-                plan.grid.topology()
-            ),
-        ])
-        .row(["epochs".to_string(), plan.config.epochs.to_string()])
-        .row([
-            "quantization error".to_string(),
-            num(s.quality.quantization_error, 5),
-        ])
-        .row([
-            "topographic error".to_string(),
-            num(s.quality.topographic_error, 5),
-        ])
-        .row(["training seconds".to_string(), num(s.train_seconds, 3)]);
-    print!("{t}");
-    progress.note(format!(
-        "wrote {} ({} files)",
-        out.root().display(),
-        files.len() + 1
-    ));
-    Ok(())
 }
 
 #[cfg(test)]

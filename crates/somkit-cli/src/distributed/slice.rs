@@ -32,13 +32,17 @@ pub fn slice(rows: usize, ranks: usize, rank: usize) -> Range<usize> {
     at(rank)..at(rank + 1)
 }
 
-/// Loads the rows `range` of the data (and their labels), checking the values as a full
-/// load does.
+/// Loads the rows `range` of the data (and their labels); [`InputSpec::samples`] checks
+/// the values.
 pub fn load(input: &InputSpec, range: Range<usize>) -> Result<Dataset> {
     let mut spec = input.clone();
     spec.options = spec.options.rows(range.clone());
-    spec.load()
-        .with_context(|| format!("cannot load rows {}..{}", range.start, range.end))
+    spec.load().with_context(|| rows_context(&range))
+}
+
+/// What an error in the rows `range` is prefixed with.
+pub fn rows_context(range: &Range<usize>) -> String {
+    format!("cannot load rows {}..{}", range.start, range.end)
 }
 
 #[cfg(test)]

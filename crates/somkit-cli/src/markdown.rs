@@ -1,4 +1,4 @@
-//! A small Markdown writer for `REPORT.md`.
+//! A small Markdown builder (for `REPORT.md`).
 
 use crate::table::Table;
 
@@ -9,7 +9,6 @@ pub struct Markdown {
 }
 
 impl Markdown {
-    /// An empty document.
     pub fn new() -> Self {
         Self::default()
     }
@@ -21,14 +20,12 @@ impl Markdown {
         self
     }
 
-    /// A paragraph.
     pub fn para(&mut self, text: &str) -> &mut Self {
         self.text.push_str(text.trim());
         self.text.push_str("\n\n");
         self
     }
 
-    /// A bulleted list.
     pub fn bullets<S: AsRef<str>>(&mut self, items: impl IntoIterator<Item = S>) -> &mut Self {
         for i in items {
             self.text.push_str(&format!("- {}\n", i.as_ref()));
@@ -37,7 +34,6 @@ impl Markdown {
         self
     }
 
-    /// A table.
     pub fn table(&mut self, t: &Table) -> &mut Self {
         self.text.push_str(&t.markdown());
         self.text.push('\n');
@@ -51,8 +47,9 @@ impl Markdown {
     }
 
     /// Several pictures side by side (one line, each `width` pixels wide).
-    pub fn images(&mut self, items: &[(&str, String)], width: u32) -> &mut Self {
+    pub fn images<S: AsRef<str>>(&mut self, items: &[(S, String)], width: u32) -> &mut Self {
         for (alt, path) in items {
+            let alt = alt.as_ref();
             self.text.push_str(&format!(
                 "<img src=\"{path}\" alt=\"{alt}\" width=\"{width}\"> "
             ));

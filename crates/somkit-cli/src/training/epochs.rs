@@ -68,7 +68,6 @@ pub struct EpochState<'a> {
     pub epoch: usize,
     /// Epochs of the whole run.
     pub epochs: usize,
-    /// The map.
     pub som: &'a Som,
     /// Every record so far.
     pub history: &'a [EpochRecord],

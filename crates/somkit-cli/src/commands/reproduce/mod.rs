@@ -1,0 +1,129 @@
+//! `somkit reproduce`: runs every experiment of the course report into one folder and
+//! writes `REPORT.md`, which sets the report's numbers beside ours, table by table and
+//! figure by figure, with the pictures embedded by relative links.
+//!
+//! The report's instances were not published, so its 3 × 3 and 7 × 7 cases are redrawn as
+//! seeded random instances of the same size on the same 8 × 8 plane; its arithmetic (the
+//! arrangement count, the z-score) is checked on its own numbers.
+//!
+//! - [`runner`]: every part in turn, timed;
+//! - [`experiments`]: the parts only this command runs (the colour and MNIST experiments
+//!   are [`crate::experiments`]' own);
+//! - [`published`]: the report's numbers;
+//! - [`markdown`]: `REPORT.md`, one function per section.
+
+mod experiments;
+mod markdown;
+mod published;
+mod runner;
+
+use std::time::Instant;
+
+use anyhow::Result;
+use clap::Args;
+use serde::Serialize;
+
+use crate::args::{Common, DataArgs};
+use crate::datasets::DataDir;
+use crate::experiments::colours::{ColoursPlan, ColoursResult};
+use crate::experiments::digits::{DigitsPlan, DigitsResult};
+use crate::output::{print_json, OutDir};
+use crate::progress::Progress;
+use experiments::{Case, CountRow, MethodRow};
+
+/// Flags of `somkit reproduce`.
+#[derive(Args, Debug, Clone)]
+pub struct ReproduceArgs {
+    /// A reduced setting (fewer epochs, digits, seeds and instances) that finishes in well
+    /// under a minute.
+    #[arg(long)]
+    pub quick: bool,
+    #[command(flatten)]
+    pub data: DataArgs,
+    /// Common flags (the folder defaults to `out/report`).
+    #[command(flatten)]
+    pub common: Common,
+}
+
+/// The sizes of the whole run.
+#[derive(Debug, Clone, Serialize)]
+pub struct ReproducePlan {
+    /// The reduced setting.
+    pub quick: bool,
+    pub seed: u64,
+    pub colors: ColoursPlan,
+    pub digits: DigitsPlan,
+    /// Extra K = M rows of the arrangement table.
+    pub square_sizes: Vec<usize>,
+    /// Random instances per size in the comparison.
+    pub instances: usize,
+    /// Side of the plane of the 3 × 3 and 7 × 7 cases (the report: 8).
+    pub side: f64,
+}
+
+impl ReproducePlan {
+    /// The full or quick setting.
+    pub fn new(quick: bool, seed: u64) -> Result<Self> {
+        Ok(ReproducePlan {
+            quick,
+            seed,
+            colors: ColoursPlan::new(quick, None, seed)?,
+            digits: DigitsPlan::new(quick, None, 10, seed)?,
+            square_sizes: if quick {
+                vec![8, 9]
+            } else {
+                vec![8, 9, 10, 11, 12]
+            },
+            instances: if quick { 20 } else { 200 },
+            side: 8.0,
+        })
+    }
+}
+
+/// Everything `somkit reproduce` measured.
+#[derive(Debug, Clone, Serialize)]
+pub struct ReproduceResult {
+    pub plan: ReproducePlan,
+    /// Table 1.1 and beyond.
+    pub table_1_1: Vec<CountRow>,
+    pub colors: ColoursResult,
+    pub digits: DigitsResult,
+    pub case3: Case,
+    pub case7: Case,
+    /// SOM against the optimum over random 3 × 3 instances.
+    pub comparison3: Vec<MethodRow>,
+    /// SOM against the optimum over random 7 × 7 instances.
+    pub comparison7: Vec<MethodRow>,
+    /// Seconds per part.
+    pub seconds: Vec<(String, f64)>,
+    /// Rayon threads used.
+    pub threads: usize,
+}
+
+/// Runs `somkit reproduce`.
+pub fn run(args: ReproduceArgs) -> Result<()> {
+    let plan = ReproducePlan::new(args.quick, args.common.seed)?;
+    let data = DataDir::locate(args.data.data_dir.as_deref())?;
+    let progress = Progress::new(args.common.quiet);
+    let out = OutDir::new(args.common.out_dir("out/report"), args.common.svg);
+    let total = Instant::now();
+    let result = runner::reproduce(&plan, &data, &out, &progress)?;
+    let md = markdown::document(&result, total.elapsed().as_secs_f64());
+    out.write_json("reproduce.json", &result)?;
+    out.write("REPORT.md", md.as_bytes())?;
+    if args.common.json {
+        print_json(&serde_json::json!({
+            "report": out.path("REPORT.md"),
+            "seconds": total.elapsed().as_secs_f64(),
+            "parts": result.seconds,
+            "quick": plan.quick,
+        }));
+    } else {
+        print!(
+            "{}",
+            runner::seconds_table(&result.seconds, total.elapsed().as_secs_f64())
+        );
+        progress.note(format!("wrote {}", out.path("REPORT.md").display()));
+    }
+    Ok(())
+}

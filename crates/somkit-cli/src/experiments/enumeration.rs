@@ -1,0 +1,358 @@
+//! Every arrangement of one instance: the distribution of their costs, where the optimum,
+//! the SOM and a random arrangement stand in it, the normality test, and the histogram
+//! and QQ pictures. Used by `somkit enumerate` and by `somkit reproduce`'s cases.
+
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use somkit_assign::enumerate::{arrangement_count, enumerate, Enumeration, EnumerationOptions};
+use somkit_assign::random::{random_assignment, RandomAssigner};
+use somkit_assign::som::{KNeuronParams, KNeuronSom};
+use somkit_assign::{exact, stats, Assignment, Instance};
+use somkit_viz::{draw_histogram, draw_qq, HistogramOptions, Marker, QqOptions};
+
+use crate::output::OutDir;
+use crate::table::small;
+
+/// Arrangements up to which the normality test uses every cost; above, a random sample.
+pub const POPULATION_LIMIT: u128 = 2_000_000;
+/// Size of the random sample tested above [`POPULATION_LIMIT`].
+pub const SAMPLE_SIZE: usize = 100_000;
+/// Largest number of points drawn on the QQ plot.
+const QQ_POINTS: usize = 2_000;
+
+/// A solution and where it stands among all arrangements.
+#[derive(Debug, Clone, Serialize)]
+pub struct Ranked {
+    pub cost: f64,
+    /// One target index per robot.
+    pub assignment: Vec<usize>,
+    /// Arrangements strictly cheaper.
+    pub cheaper: u64,
+    /// Exact percentile: 100 · cheaper / count.
+    pub percentile: f64,
+    /// z-score (cost − mean) / std.
+    pub z_score: f64,
+    /// The normal approximation of the percentile, 100 · Φ(z).
+    pub normal_percentile: f64,
+}
+
+/// The histogram as written to JSON.
+#[derive(Debug, Clone, Serialize)]
+pub struct HistogramOut {
+    /// Lower edge of the first bin.
+    pub lo: f64,
+    /// Upper edge of the last bin.
+    pub hi: f64,
+    /// Width of a bin.
+    pub bin_width: f64,
+    /// The bins + 1 edges.
+    pub edges: Vec<f64>,
+    /// Arrangements per bin.
+    pub counts: Vec<u64>,
+}
+
+/// The Anderson–Darling result as written to JSON.
+#[derive(Debug, Clone, Serialize)]
+pub struct NormalityOut {
+    /// What was tested: every arrangement's cost, or a random sample of them.
+    pub sample: String,
+    pub n: usize,
+    /// A².
+    pub statistic: f64,
+    /// A*² (small-sample adjusted).
+    pub adjusted: f64,
+    /// p-value under the null hypothesis that the costs are normal.
+    pub p_value: f64,
+    /// Whether normality is rejected at the 5 % level (p < 0.05).
+    pub rejects_normality_at_5_percent: bool,
+    /// The reading in words.
+    pub reading: String,
+}
+
+/// Everything `somkit enumerate` computes.
+#[derive(Debug, Clone, Serialize)]
+pub struct EnumerationSummary {
+    /// Robots K.
+    pub robots: usize,
+    /// Targets M.
+    pub targets: usize,
+    /// Number of arrangements M!·S(K, M).
+    pub count: u64,
+    /// Cheapest arrangement's cost.
+    pub min: f64,
+    /// Dearest arrangement's cost.
+    pub max: f64,
+    pub mean: f64,
+    /// Standard deviation of the cost (population).
+    pub std: f64,
+    pub histogram: HistogramOut,
+    /// Anderson–Darling normality test.
+    pub anderson_darling: NormalityOut,
+    pub optimum: Ranked,
+    pub som: Ranked,
+    pub som_epochs: usize,
+    /// A uniformly random arrangement.
+    pub random: Ranked,
+    /// Hoeffding's closed-form mean and standard deviation (K = M only).
+    pub hoeffding: Option<(f64, f64)>,
+    /// Seconds the enumeration took.
+    pub enumeration_seconds: f64,
+    /// Normal QQ data (theoretical, observed), thinned to at most 2,000 points.
+    #[serde(skip)]
+    pub qq: Vec<(f64, f64)>,
+}
+
+/// Every arrangement's cost when there are at most `limit` of them (a depth-first walk
+/// that gives each robot a target and prunes branches that cannot cover every target).
+pub fn all_costs(inst: &Instance, limit: u128) -> Option<Vec<f64>> {
+    let (k, m) = (inst.num_robots(), inst.num_targets());
+    let count = arrangement_count(k, m)?;
+    if count > limit || k < m {
+        return None;
+    }
+    struct Walk<'a> {
+        d: &'a [f64],
+        k: usize,
+        m: usize,
+        cover: Vec<usize>,
+        out: Vec<f64>,
+    }
+    fn step(w: &mut Walk<'_>, i: usize, cost: f64, uncovered: usize) {
+        if i == w.k {
+            if uncovered == 0 {
+                w.out.push(cost);
+            }
+            return;
+        }
+        let remaining = w.k - i;
+        for j in 0..w.m {
+            if remaining == uncovered && w.cover[j] > 0 {
+                continue;
+            }
+            w.cover[j] += 1;
+            let newly = usize::from(w.cover[j] == 1);
+            step(w, i + 1, cost + w.d[i * w.m + j], uncovered - newly);
+            w.cover[j] -= 1;
+        }
+    }
+    let d = inst.distance_matrix();
+    let mut w = Walk {
+        d: &d,
+        k,
+        m,
+        cover: vec![0; m],
+        out: Vec::with_capacity(count as usize),
+    };
+    step(&mut w, 0, 0.0, m);
+    Some(w.out)
+}
+
+/// Enumerates the instance and ranks the optimum, the SOM and a random arrangement.
+pub fn analyse(
+    inst: &Instance,
+    bins: usize,
+    limit: u128,
+    params: &KNeuronParams,
+    seed: u64,
+) -> Result<EnumerationSummary> {
+    let som = KNeuronSom::new(params.clone())?
+        .solve(inst)
+        .context("the SOM failed")?;
+    let opt = exact::solve(inst).context("the exact solver failed")?;
+    let rnd = random_assignment(inst, seed).context("cannot draw a random arrangement")?;
+    let opts = EnumerationOptions::default()
+        .bins(bins)
+        .limit(limit)
+        .query(opt.assignment.clone())
+        .query(som.assignment.clone())
+        .query(rnd.clone());
+    let start = Instant::now();
+    let e = enumerate(inst, &opts).context("cannot enumerate the arrangements")?;
+    let seconds = start.elapsed().as_secs_f64();
+    let costs = tested_costs(inst, seed)?;
+    let h = &e.histogram;
+    Ok(EnumerationSummary {
+        robots: inst.num_robots(),
+        targets: inst.num_targets(),
+        count: e.count as u64,
+        min: e.min,
+        max: e.max,
+        mean: e.mean,
+        std: e.std_dev,
+        histogram: HistogramOut {
+            lo: h.lo,
+            hi: h.hi,
+            bin_width: h.bin_width(),
+            edges: h.edges(),
+            counts: h.counts.clone(),
+        },
+        anderson_darling: normality(&costs)?,
+        optimum: ranked(&e, 0, &opt.assignment),
+        som: ranked(&e, 1, &som.assignment),
+        som_epochs: som.epochs,
+        random: ranked(&e, 2, &rnd),
+        hoeffding: (inst.num_robots() == inst.num_targets())
+            .then(|| stats::hoeffding(inst).map(|(m, v)| (m, v.sqrt())))
+            .transpose()?,
+        enumeration_seconds: seconds,
+        qq: thinned_qq(&costs.values),
+    })
+}
+
+/// Where the `i`-th queried arrangement `a` stands.
+fn ranked(e: &Enumeration, i: usize, a: &Assignment) -> Ranked {
+    let r = &e.ranks[i];
+    let z = stats::z_score(r.cost, e.mean, e.std_dev);
+    Ranked {
+        cost: r.cost,
+        assignment: a.targets().to_vec(),
+        cheaper: r.cheaper,
+        percentile: r.percentile(),
+        z_score: z,
+        normal_percentile: 100.0 * stats::normal_cdf(z),
+    }
+}
+
+/// The costs the normality test sees, and what they are.
+struct TestedCosts {
+    values: Vec<f64>,
+    what: String,
+}
+
+/// Every arrangement's cost up to [`POPULATION_LIMIT`] arrangements, else a seeded random
+/// sample of [`SAMPLE_SIZE`].
+fn tested_costs(inst: &Instance, seed: u64) -> Result<TestedCosts> {
+    if let Some(values) = all_costs(inst, POPULATION_LIMIT) {
+        return Ok(TestedCosts {
+            values,
+            what: "every arrangement".to_string(),
+        });
+    }
+    let sampler = RandomAssigner::new(inst)?;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(7);
+    Ok(TestedCosts {
+        values: (0..SAMPLE_SIZE)
+            .map(|_| sampler.sample(&mut rng).cost(inst))
+            .collect(),
+        what: format!("a random sample of {SAMPLE_SIZE} arrangements"),
+    })
+}
+
+/// The Anderson–Darling test of the costs, with its reading in words.
+fn normality(costs: &TestedCosts) -> Result<NormalityOut> {
+    let ad = stats::anderson_darling(&costs.values).context("cannot run the normality test")?;
+    let rejects = ad.rejects_normality(0.05);
+    let reading = if rejects {
+        format!(
+            "p = {} < 0.05: the costs are not normal (normality is rejected)",
+            small(ad.p_value)
+        )
+    } else {
+        format!("p = {} ≥ 0.05: no evidence against normality (it is not rejected, which does not prove it)", small(ad.p_value))
+    };
+    Ok(NormalityOut {
+        sample: costs.what.clone(),
+        n: ad.n,
+        statistic: ad.statistic,
+        adjusted: ad.adjusted,
+        p_value: ad.p_value,
+        rejects_normality_at_5_percent: rejects,
+        reading,
+    })
+}
+
+/// The normal QQ points of `costs`, thinned to at most [`QQ_POINTS`].
+fn thinned_qq(costs: &[f64]) -> Vec<(f64, f64)> {
+    let all = stats::qq_normal(costs);
+    let stride = all.len().div_ceil(QQ_POINTS).max(1);
+    all.iter()
+        .step_by(stride)
+        .map(|q| (q.theoretical, q.observed))
+        .collect()
+}
+
+/// Draws the histogram (with markers) and the QQ plot; returns their file names.
+pub fn draw(out: &OutDir, prefix: &str, r: &EnumerationSummary) -> Result<(String, String)> {
+    let markers = [
+        Marker {
+            x: r.optimum.cost,
+            name: format!("optimum {:.2}", r.optimum.cost),
+        },
+        Marker {
+            x: r.som.cost,
+            name: format!("SOM {:.2}", r.som.cost),
+        },
+        Marker {
+            x: r.random.cost,
+            name: format!("random {:.2}", r.random.cost),
+        },
+        Marker {
+            x: r.mean,
+            name: format!("mean {:.2}", r.mean),
+        },
+    ];
+    let title = format!(
+        "All {} arrangements of {} robots to {} targets",
+        r.count, r.robots, r.targets
+    );
+    let hist = out.picture(&format!("{prefix}histogram"), |p| {
+        draw_histogram(
+            p,
+            &r.histogram.edges,
+            &r.histogram.counts,
+            &markers,
+            &HistogramOptions {
+                title: title.clone(),
+                x_label: "total travelling distance".into(),
+                y_label: "arrangements".into(),
+                ..HistogramOptions::default()
+            },
+        )
+    })?;
+    let (t, s): (Vec<f64>, Vec<f64>) = r.qq.iter().copied().unzip();
+    let qq = out.picture(&format!("{prefix}qq"), |p| {
+        draw_qq(
+            p,
+            &t,
+            &s,
+            &QqOptions {
+                title: format!(
+                    "Normal QQ plot, A² = {:.3}, p = {}",
+                    r.anderson_darling.statistic,
+                    small(r.anderson_darling.p_value)
+                ),
+                x_label: "standard normal quantile".into(),
+                y_label: "total travelling distance".into(),
+                ..QqOptions::default()
+            },
+        )
+    })?;
+    Ok((hist, qq))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use somkit_assign::generate::Generator;
+
+    #[test]
+    fn all_costs_counts_every_surjection_with_the_right_mean() {
+        for (k, m) in [(3, 3), (5, 2), (5, 3), (6, 4)] {
+            let inst = Generator::new(k, m).generate(9).unwrap();
+            let costs = all_costs(&inst, u128::MAX).unwrap();
+            assert_eq!(costs.len() as u128, arrangement_count(k, m).unwrap());
+            let e = enumerate(&inst, &EnumerationOptions::default().bins(4)).unwrap();
+            let mean = costs.iter().sum::<f64>() / costs.len() as f64;
+            assert!((mean - e.mean).abs() < 1e-9 * e.mean, "{k} x {m}");
+            let min = costs.iter().cloned().fold(f64::INFINITY, f64::min);
+            assert!((min - e.min).abs() < 1e-9);
+        }
+        let big = Generator::new(12, 12).generate(1).unwrap();
+        assert!(all_costs(&big, 1000).is_none());
+    }
+}
