@@ -97,6 +97,14 @@ pub enum SomError {
         /// What is allowed.
         reason: &'static str,
     },
+    /// The input and output layers of a supervised map have different numbers of rows.
+    #[error("the input layer has {inputs} rows but the output layer has {outputs}")]
+    LayerRowMismatch {
+        /// Rows of the input layer X.
+        inputs: usize,
+        /// Rows of the output layer Y.
+        outputs: usize,
+    },
     /// Labels do not match the data.
     #[error("got {labels} labels for {samples} samples")]
     LabelCountMismatch {

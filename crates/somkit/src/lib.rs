@@ -38,6 +38,7 @@ pub mod model_io;
 pub mod neighbourhood;
 pub mod schedule;
 pub mod som;
+pub mod supervised;
 pub mod train;
 
 pub use bmu::Bmu;
