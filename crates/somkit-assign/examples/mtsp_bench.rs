@@ -244,8 +244,10 @@ fn run_suite(suite: &str, objective: Objective, rows: &[Row], o: &Options) -> St
             let g = gap(v, r.best);
             gaps[i].push(g);
             if r.proven {
+                // Optimal when it reaches the instance's own lower bound (the table rounds).
                 proven_hits[i].1 += 1;
-                if g <= 1e-4 {
+                let lb = r.inst.minmax_lower_bound();
+                if v <= lb * (1.0 + 1e-9) {
                     proven_hits[i].0 += 1;
                 }
             }
@@ -277,7 +279,7 @@ fn run_suite(suite: &str, objective: Objective, rows: &[Row], o: &Options) -> St
     }
     let _ = writeln!(
         out,
-        "\n| method | mean gap % | worst gap % | proven-optimal rows matched |\n|---|---:|---:|---:|"
+        "\n| method | mean gap % | worst gap % | proven-optimal rows (*) at the lower bound |\n|---|---:|---:|---:|"
     );
     for (i, m) in o.methods.iter().enumerate() {
         let g = &gaps[i];

@@ -158,7 +158,8 @@ pub struct SearchParams {
     pub seed: u64,
     /// Nearest neighbours per city that bound the local search's moves (default 10).
     pub neighbours: usize,
-    /// Late-acceptance history length L (default 50).
+    /// Late-acceptance history length L (default 500: on Set I and Necula's instances with
+    /// 8,000–100,000 iterations it beat 50 everywhere tried, and 2,000 on the larger ones).
     pub history: usize,
     /// Mean number of cities a ruin removes (default 10).
     pub mean_removed: usize,
@@ -174,7 +175,7 @@ impl SearchParams {
             budget,
             seed: 0,
             neighbours: 10,
-            history: 50,
+            history: 500,
             mean_removed: 10,
             max_string: 10,
         }
