@@ -102,6 +102,8 @@ pub struct Diagnostics {
     pub ga_runs: usize,
     /// u1..u4 of the executed chromosome, per step (FCGA with term recording on).
     pub fuzzy: Vec<FuzzyTerms>,
+    /// Chaos applications per step (genetic planners with term recording on).
+    pub chaos_per_step: Vec<usize>,
     /// Plans asked of an assignment solver (SOM planners).
     pub plans: usize,
     /// Plans of the exact reference that fell back to the routing heuristic.

@@ -164,6 +164,10 @@ fn fcga_records_its_terms_and_counts_chaos() {
     };
     let r = run(&s, &mut Genetic::new(p, 1).unwrap(), &RunOptions::default()).unwrap();
     assert_eq!(r.diagnostics.fuzzy.len(), r.outcome.steps());
+    assert_eq!(
+        r.diagnostics.chaos_per_step.iter().sum::<usize>(),
+        r.diagnostics.chaos_events
+    );
     assert_eq!(r.diagnostics.ga_runs, r.outcome.steps());
     for t in &r.diagnostics.fuzzy {
         assert!((0.0..=1.0).contains(&t.u2) && (1.0..=3.0).contains(&t.u3));

@@ -33,7 +33,8 @@ pub struct GeneticParams {
     pub w1: f64,
     /// The fuzzy module: `Some` is FCGA, `None` is PCGA.
     pub fuzzy: Option<FuzzyParams>,
-    /// Keep u1..u4 of the executed chromosome at every step (FCGA; default false).
+    /// Keep the chaos count and (FCGA) u1..u4 of the executed chromosome at every step
+    /// (default false).
     pub record_terms: bool,
 }
 
@@ -336,10 +337,13 @@ impl Policy for Genetic {
         );
         self.diagnostics.ga_runs += 1;
         self.diagnostics.chaos_events += out.chaos_events;
-        if let (true, Some(f)) = (self.params.record_terms, &fuzzy) {
-            self.diagnostics
-                .fuzzy
-                .push(fuzzy_fitness(&tables, f, out.code).1);
+        if self.params.record_terms {
+            self.diagnostics.chaos_per_step.push(out.chaos_events);
+            if let Some(f) = &fuzzy {
+                self.diagnostics
+                    .fuzzy
+                    .push(fuzzy_fitness(&tables, f, out.code).1);
+            }
         }
         for (g, &i) in working.iter().enumerate() {
             moves[i] = Some(Dir8::from_code(out.code >> (3 * g)));
