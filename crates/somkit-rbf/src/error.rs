@@ -73,6 +73,13 @@ pub enum RbfError {
         /// The regularisation in force.
         lambda: f64,
     },
+    /// No unit responds to any training sample: the widths are far too narrow for the
+    /// distances between samples and centres.
+    #[error("the widths are too narrow for the data: the largest unit response on the training set is {largest:e}; use a data-based width (Width::DataSpread) or a larger fixed width")]
+    NarrowWidths {
+        /// The largest entry of the response matrix.
+        largest: f64,
+    },
     /// A class label list does not match the samples.
     #[error("{labels} labels for {samples} samples")]
     LabelMismatch {

@@ -19,10 +19,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::data::{squared_distance, Rows};
 use crate::error::{RbfError, Result};
-use crate::kmeans::KMeans;
+use crate::kmeans::{nearest_centres, KMeans};
 
 /// Rows per block of the response matrix.
 const ROW_BLOCK: usize = 256;
+/// Below this largest response on the training set the units carry no signal (the fit
+/// would only return the bias or zeros).
+const MIN_RESPONSE: f64 = 1e-8;
 /// From this dimension on, responses come from a matrix product.
 const PRODUCT_MIN_DIM: usize = 16;
 
@@ -86,10 +89,18 @@ pub enum Width {
     },
     /// The same given σ > 0 for every unit.
     Fixed(f64),
+    /// σ = `factor` × the root-mean-square distance of the training inputs to their
+    /// nearest centre, for every unit. In high dimensions the centre-based rules give
+    /// widths far below the distances of samples to centres, so every unit's response
+    /// underflows; this rule scales with the data instead.
+    DataSpread {
+        /// Multiplier, > 0 (1 is a good start).
+        factor: f64,
+    },
 }
 
 impl Width {
-    fn widths(self, centres: &[f64], dim: usize) -> Result<Vec<f64>> {
+    fn widths(self, centres: &[f64], dim: usize, x: &Rows) -> Result<Vec<f64>> {
         let n = centres.len() / dim;
         let c = |k: usize| &centres[k * dim..(k + 1) * dim];
         let bad = |reason| RbfError::InvalidParameter {
@@ -100,6 +111,23 @@ impl Width {
         match self {
             Width::Fixed(s) if s.is_finite() && s > 0.0 => Ok(vec![s; n]),
             Width::Fixed(_) => Err(bad("a fixed width must be finite and positive")),
+            Width::DataSpread { factor } => {
+                if !(factor.is_finite() && factor > 0.0) {
+                    return Err(bad("the factor must be finite and positive"));
+                }
+                let nearest = nearest_centres(x, centres);
+                let total: f64 = nearest
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &k)| squared_distance(x.row(i), c(k)))
+                    .sum();
+                let sigma = factor * (total / x.len() as f64).sqrt();
+                if sigma > 0.0 {
+                    Ok(vec![sigma; n])
+                } else {
+                    Err(bad("every sample sits on a centre; give a fixed width"))
+                }
+            }
             Width::Common => {
                 let mut d_max: f64 = 0.0;
                 for a in 0..n {
@@ -217,7 +245,7 @@ impl RbfParams {
             });
         }
         let centres = self.centres.resolve(x)?;
-        let widths = self.width.widths(&centres, x.dim())?;
+        let widths = self.width.widths(&centres, x.dim(), x)?;
         let mut net = RbfNetwork {
             dim: x.dim(),
             outputs: y.dim(),
@@ -227,6 +255,13 @@ impl RbfParams {
             weights: Vec::new(),
         };
         let phi = net.responses(x);
+        let largest = phi
+            .chunks_exact(net.columns())
+            .flat_map(|row| &row[..net.units()])
+            .fold(0.0, |m: f64, &v| m.max(v));
+        if largest < MIN_RESPONSE {
+            return Err(RbfError::NarrowWidths { largest });
+        }
         net.weights = least_squares(&phi, net.columns(), y, self.lambda)?;
         Ok(net)
     }

@@ -46,5 +46,22 @@ fn main() -> Result<(), somkit_soccer::SoccerError> {
         );
     }
     println!("paper: RBF 224/300 = 74.7 %");
+    println!("\n| RBF units | 10,000 trials | 95 % interval |\n|---|---|---|");
+    for units in [5, 10, 20, 30, 50, 100, 200] {
+        let net = RbfShooter::train(
+            &data,
+            &RbfSettings {
+                units,
+                ..RbfSettings::default()
+            },
+        )?;
+        let r = evaluate(&net, &p, 10_000, 3)?;
+        println!(
+            "| {units} | {:.1} % | {:.1}–{:.1} % |",
+            100.0 * r.rate,
+            100.0 * r.low,
+            100.0 * r.high
+        );
+    }
     Ok(())
 }
