@@ -25,6 +25,7 @@
 #![deny(missing_docs)]
 
 pub mod bmu;
+pub mod cluster;
 pub mod data;
 pub mod distance;
 pub mod error;
@@ -36,12 +37,14 @@ mod matmul;
 pub mod metrics;
 pub mod model_io;
 pub mod neighbourhood;
+pub mod preservation;
 pub mod schedule;
 pub mod som;
 pub mod supervised;
 pub mod train;
 
 pub use bmu::Bmu;
+pub use cluster::{ClusterCount, Clustering, KMeansConfig, MapClusters, WardTree};
 pub use data::{MissingPolicy, Samples};
 pub use distance::VectorDistance;
 pub use error::{Result, SomError};
@@ -50,6 +53,7 @@ pub use init::Init;
 pub use labels::LabelVotes;
 pub use metrics::Quality;
 pub use neighbourhood::{Kernel, Neighbourhood};
+pub use preservation::TopologyQuality;
 pub use schedule::Schedule;
 pub use som::Som;
 pub use train::{
