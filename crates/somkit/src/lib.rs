@@ -38,6 +38,7 @@ pub mod metrics;
 pub mod model_io;
 pub mod neighbourhood;
 pub mod preservation;
+pub mod projection;
 pub mod schedule;
 pub mod som;
 pub mod supervised;

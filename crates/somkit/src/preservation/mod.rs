@@ -58,7 +58,8 @@ impl Som {
     /// `neighbours` neighbours (`1 <= k < samples / 2`), and the combined error, on `data`.
     /// The rank measures compare all pairs of samples: O(N²·D).
     pub fn topology_quality(&self, data: &Samples, neighbours: usize) -> Result<TopologyQuality> {
-        let (trustworthiness, neighbourhood_preservation) = self.rank_measures(data, neighbours)?;
+        let (trustworthiness, neighbourhood_preservation) =
+            self.trust_and_preservation(data, neighbours)?;
         Ok(TopologyQuality {
             topographic_product: self.topographic_product()?,
             trustworthiness,

@@ -14,8 +14,8 @@ use crate::distance::VectorDistance;
 use crate::kernels;
 use crate::matmul;
 
-/// Rows per GEMM block.
-const ROW_BLOCK: usize = 64;
+/// Rows per GEMM block (a block of 256 rows of 10,000 scores is 10 MB).
+const ROW_BLOCK: usize = 256;
 /// Below this dimension the direct loop beats the GEMM.
 const GEMM_MIN_DIM: usize = 16;
 /// A GEMM score below this share of ‖x‖² + ‖y‖² is recomputed directly.
@@ -112,11 +112,46 @@ impl PointSet<'_> {
     }
 }
 
+/// (distance, index) as one `u64` that sorts like the pair: the bits of a non-negative
+/// float order as the float does (a negative rounding residue counts as 0). Indices fit in
+/// 32 bits: a point set of 2³² points is far beyond any pairwise measure.
+pub(crate) fn sort_key(distance: f32, index: usize) -> u64 {
+    let bits = if distance > 0.0 {
+        distance.to_bits()
+    } else {
+        0
+    };
+    (u64::from(bits) << 32) | index as u64
+}
+
+/// The index a [`sort_key`] holds.
+pub(crate) fn key_index(key: u64) -> usize {
+    (key & 0xffff_ffff) as usize
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn keys_sort_like_distance_then_index() {
+        let mut pairs = [
+            (2.5f32, 1usize),
+            (0.0, 7),
+            (-0.0, 3),
+            (-1e-9, 2),
+            (2.5, 0),
+            (1e30, 4),
+        ];
+        let mut keys: Vec<u64> = pairs.iter().map(|&(d, i)| sort_key(d, i)).collect();
+        keys.sort_unstable();
+        pairs.sort_by(|a, b| a.0.max(0.0).total_cmp(&b.0.max(0.0)).then(a.1.cmp(&b.1)));
+        let order: Vec<usize> = keys.into_iter().map(key_index).collect();
+        assert_eq!(order, vec![2, 3, 7, 0, 1, 4]);
+        assert_eq!(order, pairs.iter().map(|p| p.1).collect::<Vec<_>>());
+    }
 
     #[test]
     fn rows_match_the_direct_distances() {

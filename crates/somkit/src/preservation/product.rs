@@ -15,8 +15,9 @@
 //! codebook vectors (a ratio would divide by zero) and at least two units. The cost is
 //! O(U²·D) for the distances and O(U²·log U) for the orders.
 
+use crate::distance::VectorDistance;
 use crate::error::{Result, SomError};
-use crate::preservation::pairwise::PointSet;
+use crate::preservation::pairwise::{key_index, sort_key, PointSet};
 use crate::som::Som;
 
 impl Som {
@@ -45,12 +46,10 @@ impl Som {
         };
         let grid = self.grid();
         let per_unit = set.map_rows(|j, scores| {
-            let data: Vec<f64> = scores
-                .iter()
-                .map(|s| self.distance().distance_from_score(*s))
+            let map_sq: Vec<f32> = (0..units)
+                .map(|l| grid.squared_distance(j, l) as f32)
                 .collect();
-            let map: Vec<f64> = (0..units).map(|l| grid.distance(j, l)).collect();
-            unit_sum(j, &data, &map)
+            unit_sum(j, scores, &map_sq, self.distance())
         });
         let mut total = 0.0;
         for (j, sum) in per_unit.into_iter().enumerate() {
@@ -60,28 +59,43 @@ impl Som {
     }
 }
 
-/// Σₖ ln P₃(j, k) for unit `j`, from its codebook and grid distances to every unit; the
-/// unit at codebook distance 0 when there is one.
-fn unit_sum(j: usize, data: &[f64], map: &[f64]) -> std::result::Result<f64, usize> {
-    let by_data = order_by(j, data);
-    let by_map = order_by(j, map);
-    if data[by_data[0]] == 0.0 {
+/// Σₖ ln P₃(j, k) for unit `j`, from its codebook scores and squared grid distances to
+/// every unit; the unit at codebook distance 0 when there is one. Each ratio's log is a
+/// difference of logs, each log computed once.
+fn unit_sum(
+    j: usize,
+    scores: &[f32],
+    map_sq: &[f32],
+    metric: VectorDistance,
+) -> std::result::Result<f64, usize> {
+    let by_data = order_by(j, scores);
+    let by_map = order_by(j, map_sq);
+    let ln_data: Vec<f64> = scores
+        .iter()
+        .map(|s| metric.distance_from_score(*s).ln())
+        .collect();
+    if ln_data[by_data[0]] == f64::NEG_INFINITY {
         return Err(by_data[0]);
     }
+    let ln_map = |u: usize| 0.5 * (map_sq[u] as f64).ln();
     let mut logs = 0.0;
     let mut sum = 0.0;
     for (k, (&a, &v)) in by_map.iter().zip(&by_data).enumerate() {
-        logs += (data[a] / data[v]).ln() + (map[a] / map[v]).ln();
+        logs += ln_data[a] - ln_data[v] + ln_map(a) - ln_map(v);
         sum += logs / (2.0 * (k + 1) as f64);
     }
     Ok(sum)
 }
 
-/// The other units, nearest first (ties to the lower index).
-fn order_by(j: usize, distances: &[f64]) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..distances.len()).filter(|&l| l != j).collect();
-    order.sort_by(|&a, &b| distances[a].total_cmp(&distances[b]).then(a.cmp(&b)));
-    order
+/// The other units, nearest first (ties to the lower index), by `keys` that order like the
+/// distance.
+fn order_by(j: usize, keys: &[f32]) -> Vec<usize> {
+    let mut order: Vec<u64> = (0..keys.len())
+        .filter(|&l| l != j)
+        .map(|l| sort_key(keys[l], l))
+        .collect();
+    order.sort_unstable();
+    order.into_iter().map(key_index).collect()
 }
 
 fn identical_units(a: usize, b: usize) -> SomError {

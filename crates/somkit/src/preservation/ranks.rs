@@ -19,24 +19,25 @@
 //! O(N) per row; a caller with very many samples measures a seeded subsample.
 
 use crate::error::{Result, SomError};
-use crate::preservation::pairwise::PointSet;
+use crate::preservation::pairwise::{key_index, sort_key, PointSet};
 use crate::som::Som;
 
 impl Som {
     /// Trustworthiness of the map for `k` neighbours: whether samples near each other on
     /// the map are near each other in the data.
     pub fn trustworthiness(&self, data: &crate::Samples, k: usize) -> Result<f64> {
-        Ok(self.rank_measures(data, k)?.0)
+        Ok(self.trust_and_preservation(data, k)?.0)
     }
 
     /// Neighbourhood preservation for `k` neighbours: whether samples near each other in
     /// the data stay near each other on the map.
     pub fn neighbourhood_preservation(&self, data: &crate::Samples, k: usize) -> Result<f64> {
-        Ok(self.rank_measures(data, k)?.1)
+        Ok(self.trust_and_preservation(data, k)?.1)
     }
 
-    /// (trustworthiness, neighbourhood preservation), from one pass over the pairs.
-    pub(crate) fn rank_measures(&self, data: &crate::Samples, k: usize) -> Result<(f64, f64)> {
+    /// (trustworthiness, neighbourhood preservation) for `k` neighbours, from one pass over
+    /// the pairs of samples.
+    pub fn trust_and_preservation(&self, data: &crate::Samples, k: usize) -> Result<(f64, f64)> {
         self.check_dim(data)?;
         let n = data.len();
         check_neighbours(k, n)?;
@@ -104,12 +105,14 @@ fn row_penalties(i: usize, in_data: &[f32], on_map: &[f32], k: usize) -> (u64, u
 
 /// The `k` samples nearest to `i` by `distance` (ties to the lower index), sorted by index.
 fn nearest(i: usize, distance: &[f32], k: usize) -> Vec<usize> {
-    let mut others: Vec<usize> = (0..distance.len()).filter(|&j| j != i).collect();
-    let key = |a: &usize, b: &usize| distance[*a].total_cmp(&distance[*b]).then(a.cmp(b));
-    others.select_nth_unstable_by(k - 1, key);
-    others.truncate(k);
-    others.sort_unstable();
-    others
+    let mut keys: Vec<u64> = (0..distance.len())
+        .filter(|&j| j != i)
+        .map(|j| sort_key(distance[j], j))
+        .collect();
+    keys.select_nth_unstable(k - 1);
+    let mut near: Vec<usize> = keys[..k].iter().map(|&key| key_index(key)).collect();
+    near.sort_unstable();
+    near
 }
 
 /// The rank (1 = nearest) of each of `samples` among all samples but `i`, by `distance`
@@ -118,15 +121,15 @@ fn ranks(i: usize, distance: &[f32], samples: &[usize]) -> Vec<usize> {
     if samples.is_empty() {
         return Vec::new();
     }
-    let key = |j: usize| (distance[j], j);
-    let before = |a: (f32, usize), b: (f32, usize)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
-    let mut sorted: Vec<(f32, usize)> = samples.iter().map(|&j| key(j)).collect();
-    sorted.sort_unstable_by(|a, b| before(*a, *b));
+    let mut sorted: Vec<u64> = samples.iter().map(|&j| sort_key(distance[j], j)).collect();
+    sorted.sort_unstable();
     // counts[p]: samples whose key falls after exactly p of the sorted candidates.
     let mut counts = vec![0usize; sorted.len() + 1];
-    for l in (0..distance.len()).filter(|&l| l != i) {
-        let kl = key(l);
-        counts[sorted.partition_point(|c| before(*c, kl).is_le())] += 1;
+    for (l, d) in distance.iter().enumerate() {
+        if l != i {
+            let key = sort_key(*d, l);
+            counts[sorted.partition_point(|c| *c <= key)] += 1;
+        }
     }
     let mut closer = 0;
     (0..sorted.len())
@@ -197,7 +200,7 @@ mod tests {
                 let som = Som::new(grid, dim, w).unwrap();
                 let data = Samples::new(&x, dim).unwrap();
                 for k in [1, 5, 20, 44] {
-                    let fast = som.rank_measures(&data, k).unwrap();
+                    let fast = som.trust_and_preservation(&data, k).unwrap();
                     let slow = slow_measures(&som, &data, k);
                     assert!((fast.0 - slow.0).abs() < 1e-12, "{k}: {fast:?} {slow:?}");
                     assert!((fast.1 - slow.1).abs() < 1e-12, "{k}: {fast:?} {slow:?}");
@@ -213,7 +216,7 @@ mod tests {
         let som = Som::new(Grid::line(4).unwrap(), 1, vec![0.0, 1.0, 2.0, 3.0]).unwrap();
         let x = [0.0f32, 3.0, 1.0, 2.0];
         let data = Samples::new(&x, 1).unwrap();
-        assert_eq!(som.rank_measures(&data, 1).unwrap(), (1.0, 1.0));
+        assert_eq!(som.trust_and_preservation(&data, 1).unwrap(), (1.0, 1.0));
         // A folded map: units hold 0, 2, 1, 3, so samples 0, 1, 2, 3 (values 0..3) sit at
         // grid positions 0, 2, 1, 3. N = 4, k = 1: scale 2/(4·1·(8 − 3 − 1)) = 1/8.
         // Nearest on the map, and its rank in the data (ties to the lower index):
@@ -223,7 +226,7 @@ mod tests {
         let folded = Som::new(Grid::line(4).unwrap(), 1, vec![0.0, 2.0, 1.0, 3.0]).unwrap();
         let x = [0.0f32, 1.0, 2.0, 3.0];
         let data = Samples::new(&x, 1).unwrap();
-        let (t, _) = folded.rank_measures(&data, 1).unwrap();
+        let (t, _) = folded.trust_and_preservation(&data, 1).unwrap();
         assert_eq!(t, 3.0 / 8.0);
         assert_eq!(slow_measures(&folded, &data, 1).0, 3.0 / 8.0);
     }
