@@ -4,7 +4,7 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 use crate::commands::{
-    assign, classify, colors, digits, enumerate, map, reproduce, simulate, train,
+    assign, classify, colors, digits, enumerate, forage, map, reproduce, simulate, train,
 };
 use crate::distributed;
 use crate::training::TrainPlan;
@@ -35,6 +35,8 @@ pub enum Command {
     Enumerate(enumerate::EnumerateArgs),
     /// Simulate a scenario (moving targets, breakdowns) with the K·M-neuron SOM and baselines.
     Simulate(simulate::SimulateArgs),
+    /// Foraging in unknown grid worlds: FCGA, its baselines and the SOM planners.
+    Forage(forage::ForageArgs),
     /// Run every experiment of the report and write REPORT.md beside the pictures.
     Reproduce(reproduce::ReproduceArgs),
 }
@@ -52,6 +54,7 @@ impl Command {
             Command::Assign(a) => assign::run(a),
             Command::Enumerate(a) => enumerate::run(a),
             Command::Simulate(a) => simulate::run(a),
+            Command::Forage(a) => forage::run(a),
             Command::Reproduce(a) => reproduce::run(a),
         }
     }

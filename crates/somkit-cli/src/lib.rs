@@ -12,6 +12,7 @@
 //! | `digits` | the report's MNIST experiment (feature map, loss curves, accuracy) |
 //! | `assign` | solves a robot task assignment by SOM, exactly or at random |
 //! | `enumerate` | the distribution of every arrangement of an instance |
+//! | `forage` | foraging in unknown grid worlds: Ni & Yang's FCGA, its baselines and the SOM planners, with pictures and the paper's tables |
 //! | `reproduce` | everything above, with `REPORT.md` setting the report's numbers beside ours |
 //!
 //! Every subcommand turns its flags into one validated plan before any work starts, writes
@@ -24,6 +25,7 @@
 //! run); the experiments several commands share sit below it in `experiments/`, and
 //! training, shared by `train` and its distributed form, in `training/`.
 
+mod animation;
 mod args;
 mod checkpoint;
 mod cli;

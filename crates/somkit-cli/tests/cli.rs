@@ -8,6 +8,7 @@ mod colors;
 mod digits;
 mod enumerate;
 mod errors;
+mod forage;
 mod help;
 mod interrupt;
 mod map;

@@ -21,6 +21,7 @@
 //! | histogram with named markers | [`draw_histogram`] |
 //! | quantile-quantile plot | [`draw_qq`] |
 //! | strip of colour maps with captions | [`draw_snapshot_strip`] |
+//! | foraging run: grid, districts, obstacles, targets, trajectories | [`draw_forage`] |
 //!
 //! ```no_run
 //! use somkit::Grid;
@@ -48,6 +49,7 @@ mod colormap;
 mod colour_bar;
 mod curves;
 mod error;
+mod forage;
 mod grid_cells;
 mod heatmap;
 mod histogram;
@@ -71,6 +73,7 @@ pub use axes::{Corner, COORD_LIMIT};
 pub use colormap::Colormap;
 pub use curves::{draw_curves, CurveOptions, Series};
 pub use error::{Result, VizError};
+pub use forage::{draw_forage, ForageOptions, ForageScene};
 pub use heatmap::{draw_heat_map, HeatMapOptions};
 pub use histogram::{draw_histogram, HistogramOptions, Marker};
 pub use map::{draw_colour_map, MapOptions, UnitLabel};

@@ -5,6 +5,7 @@ pub mod classify;
 pub mod colors;
 pub mod digits;
 pub mod enumerate;
+pub mod forage;
 pub mod map;
 pub mod reproduce;
 pub mod simulate;

@@ -7,3 +7,4 @@ pub(crate) mod classification;
 pub(crate) mod colours;
 pub(crate) mod digits;
 pub(crate) mod enumeration;
+pub(crate) mod forage;

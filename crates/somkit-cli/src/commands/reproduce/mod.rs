@@ -27,6 +27,7 @@ use crate::args::{Common, DataArgs};
 use crate::datasets::DataDir;
 use crate::experiments::colours::{ColoursPlan, ColoursResult};
 use crate::experiments::digits::{DigitsPlan, DigitsResult};
+use crate::experiments::forage::ForageReproduction;
 use crate::output::{print_json, OutDir};
 use crate::progress::Progress;
 use experiments::{Case, CountRow, MethodRow};
@@ -57,6 +58,8 @@ pub struct ReproducePlan {
     pub square_sizes: Vec<usize>,
     /// Random instances per size in the comparison.
     pub instances: usize,
+    /// Seeded layouts per foraging experiment (Ni & Yang's Tables 2–4 and §5).
+    pub forage_runs: usize,
     /// Side of the plane of the 3 × 3 and 7 × 7 cases (the report: 8).
     pub side: f64,
 }
@@ -75,6 +78,7 @@ impl ReproducePlan {
                 vec![8, 9, 10, 11, 12]
             },
             instances: if quick { 20 } else { 200 },
+            forage_runs: if quick { 10 } else { 200 },
             side: 8.0,
         })
     }
@@ -94,6 +98,8 @@ pub struct ReproduceResult {
     pub comparison3: Vec<MethodRow>,
     /// SOM against the optimum over random 7 × 7 instances.
     pub comparison7: Vec<MethodRow>,
+    /// Ni & Yang's foraging experiments.
+    pub forage: ForageReproduction,
     /// Seconds per part.
     pub seconds: Vec<(String, f64)>,
     /// Rayon threads used.

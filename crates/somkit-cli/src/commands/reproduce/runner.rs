@@ -8,7 +8,7 @@ use super::experiments::{case, comparison, count_table};
 use super::published::{CASE3, CASE7};
 use super::{ReproducePlan, ReproduceResult};
 use crate::datasets::DataDir;
-use crate::experiments::{colours, digits};
+use crate::experiments::{colours, digits, forage};
 use crate::output::OutDir;
 use crate::progress::Progress;
 use crate::table::{num, Table};
@@ -63,6 +63,10 @@ pub fn reproduce(
         ));
         Ok((comparison(plan, 3)?, comparison(plan, 7)?))
     })?;
+    let forage = timed.part("foraging (Ni & Yang, Tables 2-4)", || {
+        progress.note("Foraging (Ni & Yang 2012, Tables 2 to 4 and section 5)");
+        forage::reproduction(plan.forage_runs, plan.seed, progress)
+    })?;
     Ok(ReproduceResult {
         plan: plan.clone(),
         table_1_1,
@@ -72,6 +76,7 @@ pub fn reproduce(
         case7,
         comparison3,
         comparison7,
+        forage,
         seconds: timed.0,
         threads: rayon::current_num_threads(),
     })

@@ -2,6 +2,7 @@
 //! ([`super::published`]) beside ours and embedding our pictures by relative links.
 
 mod assignment;
+mod forage;
 mod maps;
 
 use super::published::CASE7;
@@ -51,6 +52,7 @@ pub fn document(r: &ReproduceResult, total_seconds: f64) -> String {
     assignment::case3(&mut md, &r.case3);
     assignment::case7(&mut md, &r.case7);
     assignment::comparisons(&mut md, r);
+    forage::section(&mut md, &r.forage);
     errata(&mut md);
     md.heading(2, "Run time");
     md.table(&seconds_table(&r.seconds, total_seconds));
