@@ -20,8 +20,8 @@ pub(super) fn section(md: &mut Markdown, f: &ForageReproduction) {
          Random the random-search baseline (the best of K = 3 joint moves, calibrated against \
          Table 2); the SOM oracle is given the targets at step 0, the sensed SOM assigns them \
          once sensed. {} seeded layouts per experiment, the same for every method. As in the \
-         paper, max, min, mean and SD are over the successful runs and the failed runs (no \
-         target left unfound by step 217) are counted apart; the censored columns count them \
+         paper, max, min, mean and SD are over the successful runs and the failed runs (a \
+         target still unfound at the cap) are counted apart; the censored columns count them \
          too. *Faithful* is the specification's reading of every open point; *repaired* adds \
          reach radius 1, circular u2 (F1) and one-sided u1 (F3). The crate README explains \
          why the faithful reading fails: the plateau of eq. 1, the codes' difference in u2, \
