@@ -19,6 +19,8 @@
 //! - [`routing`]: when a robot serves several targets (K < M): cheapest insertion, then
 //!   2-opt and relocate moves, for total length or min-max; the exact optimum of tiny
 //!   problems by enumeration.
+//! - [`routing::mtsp`]: the depot mTSP of the public benchmarks (min-max and min-sum, route
+//!   sizes), their file formats and a checker, a strong baseline, and the SOMs on it.
 //! - [`som::kmneuron`]: the K·M-neuron SOM with workload balance, demands, and a network
 //!   kept warm between plans.
 //! - [`roles`]: heterogeneous robots and roles (Yang et al., 2007): ability vectors,
