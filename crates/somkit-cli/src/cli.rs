@@ -4,7 +4,7 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 use crate::commands::{
-    assign, classify, colors, digits, enumerate, forage, map, reproduce, simulate, train,
+    assign, classify, colors, digits, enumerate, forage, map, reproduce, route, simulate, train,
 };
 use crate::distributed;
 use crate::training::TrainPlan;
@@ -37,6 +37,8 @@ pub enum Command {
     Simulate(simulate::SimulateArgs),
     /// Foraging in unknown grid worlds: FCGA, its baselines and the SOM planners.
     Forage(forage::ForageArgs),
+    /// Solve a depot multiple-TSP benchmark instance (min-max or min-sum) and draw the routes.
+    Route(route::RouteArgs),
     /// Run every experiment of the report and write REPORT.md beside the pictures.
     Reproduce(reproduce::ReproduceArgs),
 }
@@ -56,6 +58,7 @@ impl Command {
             Command::Simulate(a) => simulate::run(a),
             Command::Forage(a) => forage::run(a),
             Command::Reproduce(a) => reproduce::run(a),
+            Command::Route(a) => route::run(a),
         }
     }
 }

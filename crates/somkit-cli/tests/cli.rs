@@ -13,4 +13,5 @@ mod help;
 mod interrupt;
 mod map;
 mod reproduce;
+mod route;
 mod train;

@@ -22,6 +22,19 @@ fn every_subcommand_has_help_with_its_stable_flags() {
         ),
         ("enumerate", &["--instance", "--random", "--bins", "--json"]),
         ("reproduce", &["--out", "--quick"]),
+        (
+            "route",
+            &[
+                "--instance",
+                "--objective",
+                "--method",
+                "--time",
+                "--iterations",
+                "--seed",
+                "--json",
+                "--out",
+            ],
+        ),
     ];
     for (cmd, flags) in cases {
         let out = somkit().args([cmd, "--help"]).output().unwrap();

@@ -8,5 +8,6 @@ pub mod enumerate;
 pub mod forage;
 pub mod map;
 pub mod reproduce;
+pub mod route;
 pub mod simulate;
 pub mod train;
