@@ -157,21 +157,55 @@ impl Grid {
     }
 
     fn squared_offset_distance(&self, ra: usize, ca: usize, rb: usize, cb: usize) -> f64 {
-        let mut dr = (rb as f64 - ra as f64).abs();
+        self.offset_squared_distance(
+            self.row_offset(ra, rb),
+            self.column_offset_twice(ra, ca, rb, cb),
+        )
+    }
+
+    /// The number of rows between rows `a` and `b` (the shorter way round on a torus).
+    pub(crate) fn row_offset(&self, a: usize, b: usize) -> usize {
+        let dr = a.abs_diff(b);
         if self.toroidal {
-            dr = dr.min(self.rows as f64 - dr);
+            dr.min(self.rows - dr)
+        } else {
+            dr
         }
-        let mut dc = cb as f64 - ca as f64;
-        if self.topology == Topology::Hexagonal {
-            dc += 0.5 * ((rb % 2) as f64 - (ra % 2) as f64);
-        }
-        let mut dc = dc.abs();
+    }
+
+    /// Twice the horizontal distance between column `ca` of row `ra` and column `cb` of
+    /// row `rb` (an integer: hexagonal rows are offset by halves), the shorter way round on
+    /// a torus.
+    pub(crate) fn column_offset_twice(&self, ra: usize, ca: usize, rb: usize, cb: usize) -> usize {
+        let twice = 2 * cb as isize - 2 * ca as isize + self.column_shift_twice(ra, rb);
+        let twice = twice.unsigned_abs();
         if self.toroidal {
-            dc = dc.min(self.cols as f64 - dc);
+            twice.min(2 * self.cols - twice)
+        } else {
+            twice
         }
+    }
+
+    /// Twice the horizontal shift of row `rb` relative to row `ra`: 0 on rectangular grids,
+    /// −1, 0 or 1 on hexagonal grids (odd rows sit half a unit to the right).
+    pub(crate) fn column_shift_twice(&self, ra: usize, rb: usize) -> isize {
         match self.topology {
-            Topology::Rectangular => dr * dr + dc * dc,
-            Topology::Hexagonal => dr * dr * HEX_ROW_HEIGHT_SQ + dc * dc,
+            Topology::Rectangular => 0,
+            Topology::Hexagonal => (rb % 2) as isize - (ra % 2) as isize,
+        }
+    }
+
+    /// The squared distance of a row offset `dr` and a doubled column offset `dc2`.
+    pub(crate) fn offset_squared_distance(&self, dr: usize, dc2: usize) -> f64 {
+        let (dr, dc) = (dr as f64, dc2 as f64 / 2.0);
+        dr * dr * self.row_height_sq() + dc * dc
+    }
+
+    /// The squared vertical distance between adjacent rows: 1, or ¾ on hexagonal grids.
+    pub(crate) fn row_height_sq(&self) -> f64 {
+        match self.topology {
+            Topology::Rectangular => 1.0,
+            Topology::Hexagonal => HEX_ROW_HEIGHT_SQ,
         }
     }
 
@@ -266,7 +300,7 @@ impl Grid {
 /// A range of row or column indices around a centre, clipped on planar grids and wrapped
 /// (each index once) on toroidal grids.
 #[derive(Debug, Clone, Copy)]
-struct Window {
+pub(crate) struct Window {
     start: isize,
     len: usize,
     size: usize,
@@ -274,7 +308,7 @@ struct Window {
 }
 
 impl Window {
-    fn new(centre: usize, reach: usize, size: usize, wrap: bool) -> Self {
+    pub(crate) fn new(centre: usize, reach: usize, size: usize, wrap: bool) -> Self {
         let centre = centre as isize;
         let reach = reach as isize;
         if wrap {
@@ -306,7 +340,7 @@ impl Window {
         }
     }
 
-    fn iter(self) -> impl Iterator<Item = usize> {
+    pub(crate) fn iter(self) -> impl Iterator<Item = usize> {
         (0..self.len).map(move |i| {
             let v = self.start + i as isize;
             if self.wrap {

@@ -115,6 +115,8 @@ impl Som {
             }
             Init::Pca => pca_init(grid, data, &mut codebook)?,
         }
+        // Training never stores a subnormal weight; neither does initialisation.
+        crate::kernels::flush_all(&mut codebook);
         Som::new(grid, dim, codebook)
     }
 }

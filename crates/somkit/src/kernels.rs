@@ -1,15 +1,56 @@
-//! Small vector kernels, with AVX-512 and AVX2 versions picked at run time.
+//! Small vector kernels, with AVX-512, AVX2 and plain versions picked at run time.
 //!
-//! The reductions keep 64 partial sums (lane `i` sums elements `i`, `i + 64`, …, the
-//! tail included) with
-//! fused multiply-adds and combine them in one fixed order, in every version: the result
-//! is bit-identical whichever instruction set runs it. The element-wise kernels are left to
-//! the compiler's vectoriser, compiled once per instruction set.
+//! **Same bits on every instruction set.** The reductions keep 64 partial sums (lane `i`
+//! sums elements `i`, `i + 64`, …, the tail included) with fused multiply-adds and combine
+//! them in one fixed order, in every version. The element-wise kernels and the kernels for
+//! dimensions up to 8 are written once in plain Rust (no fused multiply-add, no
+//! reassociation) and compiled once per instruction set, so the vectoriser may only change
+//! how many lanes run at a time, never the result.
+//!
+//! **No subnormal numbers.** A multiply or add that reads or produces a subnormal f32 costs
+//! a microcode assist of about 150 cycles on current x86 cores, and a weight pulled towards
+//! a component that is 0 in every sample decays geometrically through that range. The
+//! kernels therefore keep every stored weight either 0 or at least [`WEIGHT_FLOOR`] = 2⁻⁶³
+//! in magnitude (the smallest value whose square is a normal f32), and training skips a
+//! unit whose step α·h is below [`STEP_FLOOR`] = 2⁻⁶². For data whose non-zero values are
+//! at least 2⁻³⁹ in magnitude it follows that every difference x − w is 0 or at least 2⁻⁶³,
+//! so every product and sum in an update or a squared distance is 0 or normal: no kernel
+//! reads or writes a subnormal. This is done by comparisons in the kernels, not by the
+//! processor's flush-to-zero mode, which is per-thread state that worker threads and
+//! callers would not share (and that would also change the matrix products).
 
-use multiversion::multiversion;
+use std::sync::OnceLock;
 
 /// Partial sums per reduction (four AVX-512 registers: enough to hide the FMA latency).
 const LANES: usize = 64;
+
+/// Stored weights of smaller magnitude are stored as 0: 2⁻⁶³, whose square 2⁻¹²⁶ is the
+/// smallest normal f32.
+pub(crate) const WEIGHT_FLOOR: f32 = f32::from_bits(0x2000_0000);
+
+/// Online steps α·h of smaller magnitude leave the unit alone: 2⁻⁶² (so that a step times a
+/// difference of at least [`WEIGHT_FLOOR`] is a normal number).
+pub(crate) const STEP_FLOOR: f64 = 2.168_404_344_971_009e-19;
+
+/// Dimensions up to this use the kernels that run across units.
+pub(crate) const SMALL_DIM: usize = 8;
+
+/// `v`, or 0 when its magnitude is below [`WEIGHT_FLOOR`] (NaN stays NaN).
+#[inline(always)]
+pub(crate) fn flush(v: f32) -> f32 {
+    if v.abs() < WEIGHT_FLOOR {
+        0.0
+    } else {
+        v
+    }
+}
+
+/// Applies [`flush`] to every value.
+pub(crate) fn flush_all(values: &mut [f32]) {
+    for v in values {
+        *v = flush(*v);
+    }
+}
 
 /// Combines the partial sums in a fixed order (a halving tree).
 #[inline(always)]
@@ -53,9 +94,177 @@ fn fma_square_diff(x: f32, y: f32, acc: f32) -> f32 {
     d.mul_add(d, acc)
 }
 
+/// The update of one component: w + s·(x − w), flushed.
+#[inline(always)]
+fn pulled(w: f32, x: f32, s: f32) -> f32 {
+    flush(w + s * (x - w))
+}
+
+/// The scalar definition of [`pull_then_distance`].
+fn pull_then_distance_scalar(w: &mut [f32], x: &[f32], s: f32, y: &[f32]) -> f32 {
+    generic::pull_towards(w, x, s);
+    reduce_scalar(y, w, fma_square_diff)
+}
+
+/// Kernels written once, compiled once per instruction set by the wrappers below.
+mod generic {
+    use super::{pulled, SMALL_DIM};
+
+    #[inline(always)]
+    pub(super) fn pull_towards(w: &mut [f32], x: &[f32], s: f32) {
+        for (wi, xi) in w.iter_mut().zip(x) {
+            *wi = pulled(*wi, *xi, s);
+        }
+    }
+
+    /// Pulls every unit of `w` (rows of `D`) by its own step; a step of 0 leaves it as it
+    /// is (w + 0·(x − w) = w), so the loop needs no branch and runs across units.
+    #[inline(always)]
+    pub(super) fn pull_units<const D: usize>(w: &mut [f32], steps: &[f32], x: &[f32]) {
+        let x: &[f32; D] = x.try_into().expect("dimension D");
+        for (wk, &s) in w.chunks_exact_mut(D).zip(steps) {
+            for j in 0..D {
+                wk[j] = pulled(wk[j], x[j], s);
+            }
+        }
+    }
+
+    /// Squared distances from `x` to every row of `rows` (rows of `D`), each summed as the
+    /// 64-lane reduction does for `D` ≤ 64: lanes past `D` hold zeros, so the halving tree
+    /// over `P` = `D.next_power_of_two()` lanes gives the same bits.
+    #[inline(always)]
+    pub(super) fn distances<const D: usize, const P: usize>(
+        x: &[f32],
+        rows: &[f32],
+        out: &mut [f32],
+    ) {
+        let x: &[f32; D] = x.try_into().expect("dimension D");
+        for (w, o) in rows.chunks_exact(D).zip(out.iter_mut()) {
+            let mut lanes = [0f32; P];
+            for j in 0..D {
+                let d = x[j] - w[j];
+                lanes[j] = d * d;
+            }
+            let mut width = P / 2;
+            while width > 0 {
+                for i in 0..width {
+                    lanes[i] += lanes[i + width];
+                }
+                width /= 2;
+            }
+            *o = lanes[0];
+        }
+    }
+
+    /// The first row of `rows` nearest to `x` (rows of `P` ≥ dimension ≤ 64 lanes).
+    #[inline(always)]
+    pub(super) fn scan_small<const P: usize>(
+        x: &[f32],
+        rows: &[f32],
+        first_index: usize,
+    ) -> (usize, f32) {
+        let dim = x.len();
+        debug_assert!(dim <= P && dim > SMALL_DIM || P <= 64);
+        let mut best = (first_index, f32::INFINITY);
+        for (k, w) in rows.chunks_exact(dim).enumerate() {
+            let mut lanes = [0f32; P];
+            for c in 0..dim {
+                let d = x[c] - w[c];
+                lanes[c] = d * d;
+            }
+            let mut width = P / 2;
+            while width > 0 {
+                for i in 0..width {
+                    lanes[i] += lanes[i + width];
+                }
+                width /= 2;
+            }
+            if lanes[0] < best.1 {
+                best = (first_index + k, lanes[0]);
+            }
+        }
+        best
+    }
+
+    /// The first index of the smallest of `scores` (all non-negative), and that score.
+    #[inline(always)]
+    pub(super) fn first_minimum(scores: &[f32]) -> (usize, f32) {
+        // Non-negative floats order like their bit patterns, and an integer minimum
+        // vectorises.
+        let min = scores.iter().map(|s| s.to_bits()).min().unwrap_or(u32::MAX);
+        let at = scores.iter().position(|s| s.to_bits() == min).unwrap_or(0);
+        (at, f32::from_bits(min))
+    }
+}
+
+/// Declares the kernels of [`generic`] once more with the given target features.
+macro_rules! compiled_for {
+    ($module:ident, $features:literal) => {
+        #[cfg(target_arch = "x86_64")]
+        mod $module {
+            use super::generic;
+
+            #[target_feature(enable = $features)]
+            pub(super) unsafe fn pull_towards(w: &mut [f32], x: &[f32], s: f32) {
+                generic::pull_towards(w, x, s)
+            }
+
+            #[target_feature(enable = $features)]
+            pub(super) unsafe fn pull_units<const D: usize>(
+                w: &mut [f32],
+                steps: &[f32],
+                x: &[f32],
+            ) {
+                generic::pull_units::<D>(w, steps, x)
+            }
+
+            #[target_feature(enable = $features)]
+            pub(super) unsafe fn distances<const D: usize, const P: usize>(
+                x: &[f32],
+                rows: &[f32],
+                out: &mut [f32],
+            ) {
+                generic::distances::<D, P>(x, rows, out)
+            }
+
+            #[target_feature(enable = $features)]
+            pub(super) unsafe fn scan_small<const P: usize>(
+                x: &[f32],
+                rows: &[f32],
+                first_index: usize,
+            ) -> (usize, f32) {
+                generic::scan_small::<P>(x, rows, first_index)
+            }
+
+            #[target_feature(enable = $features)]
+            pub(super) unsafe fn first_minimum(scores: &[f32]) -> (usize, f32) {
+                generic::first_minimum(scores)
+            }
+        }
+    };
+}
+
+compiled_for!(avx512, "avx512f,avx512bw,avx512vl,avx2,fma");
+compiled_for!(avx2, "avx2,fma");
+
+/// Calls the version of a [`generic`] kernel for the instruction set in use.
+macro_rules! by_isa {
+    ($f:ident $(::<$($g:tt),*>)? ($($a:expr),*)) => {
+        match isa() {
+            // SAFETY: the features were detected at run time.
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx512 => unsafe { avx512::$f$(::<$($g),*>)?($($a),*) },
+            // SAFETY: the features were detected at run time.
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx2 => unsafe { avx2::$f$(::<$($g),*>)?($($a),*) },
+            _ => generic::$f$(::<$($g),*>)?($($a),*),
+        }
+    };
+}
+
 #[cfg(target_arch = "x86_64")]
 mod x86 {
-    use super::{combine, fma_product, fma_square_diff, LANES};
+    use super::{combine, fma_product, fma_square_diff, pulled, LANES, WEIGHT_FLOOR};
     use std::arch::x86_64::*;
 
     macro_rules! reduction {
@@ -140,22 +349,112 @@ mod x86 {
             _mm256_fmadd_ps(d, d, acc)
         }
     );
+
+    /// The update of the vector's tail and its lanes of the distance, as the scalar
+    /// definition does them.
+    #[inline(always)]
+    fn tail(w: &mut [f32], x: &[f32], s: f32, y: &[f32], acc: &mut [f32; LANES]) {
+        for (j, ((wi, xi), yi)) in w.iter_mut().zip(x).zip(y).enumerate() {
+            *wi = pulled(*wi, *xi, s);
+            acc[j] = fma_square_diff(*yi, *wi, acc[j]);
+        }
+    }
+
+    /// AVX-512 version of [`super::pull_then_distance`].
+    #[target_feature(enable = "avx512f")]
+    pub(super) unsafe fn pull_then_distance512(w: &mut [f32], x: &[f32], s: f32, y: &[f32]) -> f32 {
+        let split = w.len() / LANES * LANES;
+        let (pw, px, py) = (w.as_mut_ptr(), x.as_ptr(), y.as_ptr());
+        let step = _mm512_set1_ps(s);
+        let floor = _mm512_set1_ps(WEIGHT_FLOOR);
+        let zero = _mm512_setzero_ps();
+        let mut acc_v = [zero; 4];
+        let mut i = 0;
+        while i < split {
+            for (q, acc) in acc_v.iter_mut().enumerate() {
+                // SAFETY: i + 16q + 16 <= split <= len of the three slices.
+                unsafe {
+                    let at = i + 16 * q;
+                    let wv = _mm512_loadu_ps(pw.add(at));
+                    let xv = _mm512_loadu_ps(px.add(at));
+                    let yv = _mm512_loadu_ps(py.add(at));
+                    let r = _mm512_add_ps(wv, _mm512_mul_ps(step, _mm512_sub_ps(xv, wv)));
+                    let tiny = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(_mm512_abs_ps(r), floor);
+                    let r = _mm512_mask_mov_ps(r, tiny, zero);
+                    _mm512_storeu_ps(pw.add(at), r);
+                    let d = _mm512_sub_ps(yv, r);
+                    *acc = _mm512_fmadd_ps(d, d, *acc);
+                }
+            }
+            i += LANES;
+        }
+        let mut acc = [0f32; LANES];
+        for (q, v) in acc_v.iter().enumerate() {
+            // SAFETY: acc holds 64 floats.
+            unsafe { _mm512_storeu_ps(acc.as_mut_ptr().add(16 * q), *v) };
+        }
+        tail(&mut w[split..], &x[split..], s, &y[split..], &mut acc);
+        combine(acc)
+    }
+
+    /// AVX2 + FMA version of [`super::pull_then_distance`].
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn pull_then_distance256(w: &mut [f32], x: &[f32], s: f32, y: &[f32]) -> f32 {
+        let split = w.len() / LANES * LANES;
+        let (pw, px, py) = (w.as_mut_ptr(), x.as_ptr(), y.as_ptr());
+        let step = _mm256_set1_ps(s);
+        let floor = _mm256_set1_ps(WEIGHT_FLOOR);
+        let magnitude = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff));
+        let mut acc_v = [_mm256_setzero_ps(); 8];
+        let mut i = 0;
+        while i < split {
+            for (q, acc) in acc_v.iter_mut().enumerate() {
+                // SAFETY: i + 8q + 8 <= split <= len of the three slices.
+                unsafe {
+                    let at = i + 8 * q;
+                    let wv = _mm256_loadu_ps(pw.add(at));
+                    let xv = _mm256_loadu_ps(px.add(at));
+                    let yv = _mm256_loadu_ps(py.add(at));
+                    let r = _mm256_add_ps(wv, _mm256_mul_ps(step, _mm256_sub_ps(xv, wv)));
+                    let tiny = _mm256_cmp_ps::<_CMP_LT_OQ>(_mm256_and_ps(r, magnitude), floor);
+                    let r = _mm256_andnot_ps(tiny, r);
+                    _mm256_storeu_ps(pw.add(at), r);
+                    let d = _mm256_sub_ps(yv, r);
+                    *acc = _mm256_fmadd_ps(d, d, *acc);
+                }
+            }
+            i += LANES;
+        }
+        let mut acc = [0f32; LANES];
+        for (q, v) in acc_v.iter().enumerate() {
+            // SAFETY: acc holds 64 floats.
+            unsafe { _mm256_storeu_ps(acc.as_mut_ptr().add(8 * q), *v) };
+        }
+        tail(&mut w[split..], &x[split..], s, &y[split..], &mut acc);
+        combine(acc)
+    }
 }
 
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Isa {
+/// The instruction sets the kernels are compiled for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Isa {
     Avx512,
     Avx2,
     Scalar,
 }
 
-fn isa() -> Isa {
-    use std::sync::OnceLock;
+/// The best instruction set of this processor.
+fn detected() -> Isa {
     static ISA: OnceLock<Isa> = OnceLock::new();
     *ISA.get_or_init(|| {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx512f") {
+            if std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("avx512bw")
+                && std::arch::is_x86_feature_detected!("avx512vl")
+                && std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
                 return Isa::Avx512;
             }
             if std::arch::is_x86_feature_detected!("avx2")
@@ -168,6 +467,62 @@ fn isa() -> Isa {
     })
 }
 
+#[cfg(not(test))]
+#[inline(always)]
+fn isa() -> Isa {
+    detected()
+}
+
+#[cfg(test)]
+pub(crate) use forced::{available_isas, isa, with_isa};
+
+/// Tests can run code with a lesser instruction set, to check that every version gives
+/// the same bits.
+#[cfg(test)]
+mod forced {
+    use super::{detected, Isa};
+    use std::sync::atomic::{AtomicU8, Ordering};
+    use std::sync::Mutex;
+
+    static FORCED: AtomicU8 = AtomicU8::new(0);
+    static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+    pub(crate) fn isa() -> Isa {
+        match FORCED.load(Ordering::Relaxed) {
+            1 => Isa::Avx512,
+            2 => Isa::Avx2,
+            3 => Isa::Scalar,
+            _ => detected(),
+        }
+    }
+
+    /// The instruction sets this processor can run, best first.
+    pub(crate) fn available_isas() -> Vec<Isa> {
+        match detected() {
+            Isa::Avx512 => vec![Isa::Avx512, Isa::Avx2, Isa::Scalar],
+            Isa::Avx2 => vec![Isa::Avx2, Isa::Scalar],
+            Isa::Scalar => vec![Isa::Scalar],
+        }
+    }
+
+    /// Runs `f` with every kernel on `isa` (on every thread: other tests running meanwhile
+    /// get the same results, only slower).
+    pub(crate) fn with_isa<T>(isa: Isa, f: impl FnOnce() -> T) -> T {
+        let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+        FORCED.store(
+            match isa {
+                Isa::Avx512 => 1,
+                Isa::Avx2 => 2,
+                Isa::Scalar => 3,
+            },
+            Ordering::Relaxed,
+        );
+        let out = f();
+        FORCED.store(0, Ordering::Relaxed);
+        out
+    }
+}
+
 /// Σ aᵢ·bᵢ.
 pub(crate) fn dot(a: &[f32], b: &[f32]) -> f32 {
     assert_eq!(a.len(), b.len());
@@ -175,6 +530,7 @@ pub(crate) fn dot(a: &[f32], b: &[f32]) -> f32 {
         // SAFETY: the feature was detected at run time.
         #[cfg(target_arch = "x86_64")]
         Isa::Avx512 => unsafe { x86::dot512(a, b) },
+        // SAFETY: the feature was detected at run time.
         #[cfg(target_arch = "x86_64")]
         Isa::Avx2 => unsafe { x86::dot256(a, b) },
         _ => reduce_scalar(a, b, fma_product),
@@ -188,9 +544,25 @@ pub(crate) fn squared_distance(a: &[f32], b: &[f32]) -> f32 {
         // SAFETY: the feature was detected at run time.
         #[cfg(target_arch = "x86_64")]
         Isa::Avx512 => unsafe { x86::sqdist512(a, b) },
+        // SAFETY: the feature was detected at run time.
         #[cfg(target_arch = "x86_64")]
         Isa::Avx2 => unsafe { x86::sqdist256(a, b) },
         _ => reduce_scalar(a, b, fma_square_diff),
+    }
+}
+
+/// w ← w + s·(x − w), then the squared distance from `y` to the new w, in one pass:
+/// the same bits as [`pull_towards`] followed by [`squared_distance`]`(y, w)`.
+pub(crate) fn pull_then_distance(w: &mut [f32], x: &[f32], s: f32, y: &[f32]) -> f32 {
+    assert!(w.len() == x.len() && w.len() == y.len());
+    match isa() {
+        // SAFETY: the feature was detected at run time.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { x86::pull_then_distance512(w, x, s, y) },
+        // SAFETY: the feature was detected at run time.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { x86::pull_then_distance256(w, x, s, y) },
+        _ => pull_then_distance_scalar(w, x, s, y),
     }
 }
 
@@ -208,73 +580,82 @@ pub(crate) fn nearest_row(x: &[f32], rows: &[f32], first_index: usize) -> (usize
             }
         }
         best
+    } else if dim <= SMALL_DIM {
+        nearest_row_tiny(x, rows, first_index)
     } else {
-        nearest_row_small(x, rows, first_index)
+        // With fewer than 64 elements the lanes past the dimension hold zeros, and the
+        // 64-lane halving tree then equals the tree over the next power of two.
+        match dim.next_power_of_two() {
+            16 => by_isa!(scan_small::<16>(x, rows, first_index)),
+            32 => by_isa!(scan_small::<32>(x, rows, first_index)),
+            _ => by_isa!(scan_small::<64>(x, rows, first_index)),
+        }
     }
 }
 
-#[multiversion(targets("x86_64+avx512f+avx512bw+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
-fn nearest_row_small(x: &[f32], rows: &[f32], first_index: usize) -> (usize, f32) {
-    // With fewer than 64 elements the lanes past the dimension hold zeros, and the 64-lane
-    // halving tree then equals the tree over the next power of two: same bits, less work.
-    match x.len().next_power_of_two() {
-        1 => scan_small::<1>(x, rows, first_index),
-        2 => scan_small::<2>(x, rows, first_index),
-        4 => scan_small::<4>(x, rows, first_index),
-        8 => scan_small::<8>(x, rows, first_index),
-        16 => scan_small::<16>(x, rows, first_index),
-        32 => scan_small::<32>(x, rows, first_index),
-        _ => scan_small::<64>(x, rows, first_index),
-    }
-}
+/// Units scored per block by the kernels that run across units.
+const BLOCK_UNITS: usize = 512;
 
-#[inline(always)]
-fn scan_small<const P: usize>(x: &[f32], rows: &[f32], first_index: usize) -> (usize, f32) {
+/// [`nearest_row`] for dimensions up to [`SMALL_DIM`]: blocks of squared distances, then
+/// the first minimum of each block.
+fn nearest_row_tiny(x: &[f32], rows: &[f32], first_index: usize) -> (usize, f32) {
     let dim = x.len();
-    debug_assert!(dim <= P);
+    let mut scores = [0f32; BLOCK_UNITS];
     let mut best = (first_index, f32::INFINITY);
-    for (k, w) in rows.chunks_exact(dim).enumerate() {
-        let mut lanes = [0f32; P];
-        for c in 0..dim {
-            lanes[c] = fma_square_diff(x[c], w[c], 0.0);
-        }
-        let mut width = P / 2;
-        while width > 0 {
-            for i in 0..width {
-                lanes[i] += lanes[i + width];
-            }
-            width /= 2;
-        }
-        if lanes[0] < best.1 {
-            best = (first_index + k, lanes[0]);
+    for (b, block) in rows.chunks(BLOCK_UNITS * dim).enumerate() {
+        let out = &mut scores[..block.len() / dim];
+        distances(x, block, out);
+        let (at, score) = by_isa!(first_minimum(out));
+        if score < best.1 {
+            best = (first_index + b * BLOCK_UNITS + at, score);
         }
     }
     best
 }
 
-/// w ← w + s·(x − w).
-#[multiversion(targets("x86_64+avx512f+avx512bw+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
+/// Squared distances from `x` (dimension ≤ [`SMALL_DIM`]) to every row.
+fn distances(x: &[f32], rows: &[f32], out: &mut [f32]) {
+    match x.len() {
+        1 => by_isa!(distances::<1, 1>(x, rows, out)),
+        2 => by_isa!(distances::<2, 2>(x, rows, out)),
+        3 => by_isa!(distances::<3, 4>(x, rows, out)),
+        4 => by_isa!(distances::<4, 4>(x, rows, out)),
+        5 => by_isa!(distances::<5, 8>(x, rows, out)),
+        6 => by_isa!(distances::<6, 8>(x, rows, out)),
+        7 => by_isa!(distances::<7, 8>(x, rows, out)),
+        8 => by_isa!(distances::<8, 8>(x, rows, out)),
+        d => unreachable!("dimension {d} is not small"),
+    }
+}
+
+/// w ← w + s·(x − w), flushed.
 pub(crate) fn pull_towards(w: &mut [f32], x: &[f32], s: f32) {
     debug_assert_eq!(w.len(), x.len());
-    for (wi, xi) in w.iter_mut().zip(x) {
-        *wi += s * (xi - *wi);
+    by_isa!(pull_towards(w, x, s))
+}
+
+/// Pulls consecutive units `w` (rows of dimension `x.len()` ≤ [`SMALL_DIM`]) towards `x`,
+/// unit k by `steps[k]` (0: left as it is).
+pub(crate) fn pull_units(w: &mut [f32], steps: &[f32], x: &[f32]) {
+    debug_assert_eq!(w.len(), steps.len() * x.len());
+    match x.len() {
+        1 => by_isa!(pull_units::<1>(w, steps, x)),
+        2 => by_isa!(pull_units::<2>(w, steps, x)),
+        3 => by_isa!(pull_units::<3>(w, steps, x)),
+        4 => by_isa!(pull_units::<4>(w, steps, x)),
+        5 => by_isa!(pull_units::<5>(w, steps, x)),
+        6 => by_isa!(pull_units::<6>(w, steps, x)),
+        7 => by_isa!(pull_units::<7>(w, steps, x)),
+        8 => by_isa!(pull_units::<8>(w, steps, x)),
+        d => unreachable!("dimension {d} is not small"),
     }
 }
 
-/// acc ← acc + s·x.
-#[multiversion(targets("x86_64+avx512f+avx512bw+avx512vl+avx2+fma", "x86_64+avx2+fma"))]
-pub(crate) fn add_scaled(acc: &mut [f32], x: &[f32], s: f32) {
-    debug_assert_eq!(acc.len(), x.len());
-    for (a, xi) in acc.iter_mut().zip(x) {
-        *a += s * xi;
-    }
-}
-
-/// w ← w + s·(x − w) on the components where x is not NaN.
+/// w ← w + s·(x − w) on the components where x is not NaN, flushed.
 pub(crate) fn pull_towards_observed(w: &mut [f32], x: &[f32], s: f32) {
     for (wi, xi) in w.iter_mut().zip(x) {
         if !xi.is_nan() {
-            *wi += s * (xi - *wi);
+            *wi = pulled(*wi, *xi, s);
         }
     }
 }
@@ -283,54 +664,126 @@ pub(crate) fn pull_towards_observed(w: &mut [f32], x: &[f32], s: f32) {
 mod tests {
     use super::*;
 
+    fn wave(n: usize, f: f32) -> Vec<f32> {
+        (0..n).map(|i| (i as f32 * f).sin()).collect()
+    }
+
     #[test]
     fn every_instruction_set_gives_the_same_bits() {
-        let a: Vec<f32> = (0..1000).map(|i| (i as f32 * 0.37).sin()).collect();
+        let a = wave(1000, 0.37);
         let b: Vec<f32> = (0..1000).map(|i| (i as f32 * 0.11).cos()).collect();
         for n in [0usize, 5, 31, 32, 33, 100, 784, 1000] {
             let (a, b) = (&a[..n], &b[..n]);
             let want_dot = reduce_scalar(a, b, fma_product);
             let want_sq = reduce_scalar(a, b, fma_square_diff);
-            #[cfg(target_arch = "x86_64")]
-            {
-                if std::arch::is_x86_feature_detected!("avx512f") {
-                    // SAFETY: feature detected.
-                    unsafe {
-                        assert_eq!(x86::dot512(a, b).to_bits(), want_dot.to_bits());
-                        assert_eq!(x86::sqdist512(a, b).to_bits(), want_sq.to_bits());
-                    }
-                }
-                if std::arch::is_x86_feature_detected!("avx2")
-                    && std::arch::is_x86_feature_detected!("fma")
-                {
-                    // SAFETY: features detected.
-                    unsafe {
-                        assert_eq!(x86::dot256(a, b).to_bits(), want_dot.to_bits());
-                        assert_eq!(x86::sqdist256(a, b).to_bits(), want_sq.to_bits());
-                    }
-                }
+            let mut want_w = a.to_vec();
+            let want_fused = pull_then_distance_scalar(&mut want_w, b, 0.3, &b[..n]);
+            for isa in available_isas() {
+                with_isa(isa, || {
+                    assert_eq!(dot(a, b).to_bits(), want_dot.to_bits(), "{isa:?} {n}");
+                    assert_eq!(squared_distance(a, b).to_bits(), want_sq.to_bits());
+                    let mut w = a.to_vec();
+                    let got = pull_then_distance(&mut w, b, 0.3, b);
+                    assert_eq!(got.to_bits(), want_fused.to_bits(), "{isa:?} {n}");
+                    assert_eq!(w, want_w);
+                    let mut w = a.to_vec();
+                    pull_towards(&mut w, b, 0.3);
+                    assert_eq!(w, want_w);
+                });
             }
-            assert_eq!(dot(a, b).to_bits(), want_dot.to_bits());
         }
     }
 
     #[test]
-    fn nearest_row_agrees_with_squared_distance() {
-        for dim in [1usize, 2, 3, 7, 63, 64, 65, 784] {
+    fn the_fused_pass_equals_the_two_passes() {
+        for n in [3usize, 64, 65, 784] {
+            let (w0, x, y) = (wave(n, 0.2), wave(n, 0.7), wave(n, 1.3));
+            let mut a = w0.clone();
+            let fused = pull_then_distance(&mut a, &x, 0.125, &y);
+            let mut b = w0.clone();
+            pull_towards(&mut b, &x, 0.125);
+            assert_eq!(a, b);
+            assert_eq!(fused.to_bits(), squared_distance(&y, &b).to_bits());
+        }
+    }
+
+    #[test]
+    fn nearest_row_agrees_with_squared_distance_on_every_instruction_set() {
+        for dim in [1usize, 2, 3, 5, 7, 8, 9, 17, 63, 64, 65, 784] {
             let x: Vec<f32> = (0..dim).map(|i| (i as f32 * 0.3).sin()).collect();
-            let rows: Vec<f32> = (0..40 * dim).map(|i| (i as f32 * 0.017).cos()).collect();
-            let (k, s) = nearest_row(&x, &rows, 5);
+            let rows: Vec<f32> = (0..1100 * dim).map(|i| (i as f32 * 0.017).cos()).collect();
             let want: Vec<f32> = rows.chunks(dim).map(|w| squared_distance(&x, w)).collect();
             let min = want.iter().cloned().fold(f32::INFINITY, f32::min);
-            assert_eq!(s.to_bits(), min.to_bits(), "dim {dim}");
-            assert_eq!(k - 5, want.iter().position(|&v| v == min).unwrap());
+            for isa in available_isas() {
+                let (k, s) = with_isa(isa, || nearest_row(&x, &rows, 5));
+                assert_eq!(s.to_bits(), min.to_bits(), "dim {dim} {isa:?}");
+                assert_eq!(k - 5, want.iter().position(|&v| v == min).unwrap());
+            }
         }
+    }
+
+    #[test]
+    fn ties_go_to_the_first_row_in_the_small_kernels() {
+        for dim in 1..=SMALL_DIM {
+            let mut rows = vec![1f32; 2000 * dim];
+            for r in [700usize, 1300, 1999] {
+                rows[r * dim..(r + 1) * dim].fill(0.5);
+            }
+            let x = vec![0.5f32; dim];
+            for isa in available_isas() {
+                assert_eq!(with_isa(isa, || nearest_row(&x, &rows, 0)), (700, 0.0));
+            }
+        }
+    }
+
+    #[test]
+    fn pull_units_equals_one_pull_per_unit() {
+        for dim in 1..=SMALL_DIM {
+            let w0 = wave(37 * dim, 0.41);
+            let x = wave(dim, 1.7);
+            let steps: Vec<f32> = (0..37).map(|k| [0.0, 0.25, 1e-3][k % 3]).collect();
+            let mut want = w0.clone();
+            for (k, &s) in steps.iter().enumerate() {
+                if s != 0.0 {
+                    pull_towards(&mut want[k * dim..(k + 1) * dim], &x, s);
+                }
+            }
+            for isa in available_isas() {
+                let mut w = w0.clone();
+                with_isa(isa, || pull_units(&mut w, &steps, &x));
+                assert_eq!(w, want, "dim {dim} {isa:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_decaying_weight_reaches_zero_without_a_subnormal() {
+        // Pulled towards 0 again and again, a weight halves until it is flushed.
+        let mut w = vec![1.0f32; 70];
+        let x = vec![0.0f32; 70];
+        for isa in available_isas() {
+            with_isa(isa, || {
+                for _ in 0..200 {
+                    let d = pull_then_distance(&mut w, &x, 0.5, &x);
+                    assert!(d == 0.0 || d.is_normal());
+                    assert!(w.iter().all(|v| *v == 0.0 || v.is_normal()));
+                }
+            });
+            assert!(w.iter().all(|v| *v == 0.0));
+            w.fill(1.0);
+        }
+        let mut v = [1.0f32; 3];
+        for _ in 0..200 {
+            pull_units(&mut v, &[0.5], &[0.0, 0.0, 0.0]);
+            assert!(v.iter().all(|w| *w == 0.0 || w.is_normal()));
+        }
+        assert_eq!(v, [0.0; 3]);
     }
 
     #[test]
     fn kernels_match_plain_loops() {
         for n in [0usize, 1, 7, 16, 17, 40, 784] {
-            let a: Vec<f32> = (0..n).map(|i| (i as f32 * 0.37).sin()).collect();
+            let a = wave(n, 0.37);
             let b: Vec<f32> = (0..n).map(|i| (i as f32 * 0.11).cos()).collect();
             let d: f64 = a
                 .iter()
@@ -350,5 +803,15 @@ mod tests {
                 assert!((w[i] - (a[i] + 0.25 * (b[i] - a[i]))).abs() < 1e-6);
             }
         }
+    }
+
+    #[test]
+    fn the_floors_are_the_powers_of_two_they_claim() {
+        assert_eq!(WEIGHT_FLOOR, 2f32.powi(-63));
+        assert_eq!(WEIGHT_FLOOR * WEIGHT_FLOOR, f32::MIN_POSITIVE);
+        assert_eq!(STEP_FLOOR, 2f64.powi(-62));
+        assert_eq!(flush(WEIGHT_FLOOR * 0.75), 0.0);
+        assert!(flush(f32::NAN).is_nan());
+        assert_eq!(flush(-WEIGHT_FLOOR), -WEIGHT_FLOOR);
     }
 }

@@ -1,4 +1,4 @@
-//! Safe wrappers over the `gemm` crate's f32 matrix product.
+//! Safe wrappers over the `gemm` crate's f32 and f64 matrix products.
 //!
 //! `gemm` picks AVX-512, AVX2 or scalar kernels at run time. The callers split work into
 //! blocks themselves (and run the blocks with rayon), so each product here runs on one
@@ -6,17 +6,35 @@
 
 use gemm::Parallelism;
 
+/// The element types the products are used with.
+pub(crate) trait Real: Copy + 'static {
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+}
+
+impl Real for f32 {
+    const ZERO: f32 = 0.0;
+    const ONE: f32 = 1.0;
+}
+
+impl Real for f64 {
+    const ZERO: f64 = 0.0;
+    const ONE: f64 = 1.0;
+}
+
 /// C (`m × n`, row stride `ldc`) ← A·B, where element (i, p) of A is at
 /// `a[i·a_rs + p·a_cs]` and element (p, j) of B at `b[p·b_rs + j·b_cs]`. Checks that every
 /// index stays inside the slices.
 #[allow(clippy::too_many_arguments)]
-fn product(
+fn product<T: Real>(
     (m, n, k): (usize, usize, usize),
-    a: &[f32],
+    a: &[T],
     (a_rs, a_cs): (usize, usize),
-    b: &[f32],
+    b: &[T],
     (b_rs, b_cs): (usize, usize),
-    c: &mut [f32],
+    c: &mut [T],
     ldc: usize,
 ) {
     if m == 0 || n == 0 {
@@ -25,7 +43,7 @@ fn product(
     assert!(n <= ldc && c.len() > (m - 1) * ldc + n - 1);
     if k == 0 {
         for row in c.chunks_mut(ldc).take(m) {
-            row[..n].fill(0.0);
+            row[..n].fill(T::ZERO);
         }
         return;
     }
@@ -48,8 +66,8 @@ fn product(
             b.as_ptr(),
             b_cs as isize,
             b_rs as isize,
-            0.0,
-            1.0,
+            T::ZERO,
+            T::ONE,
             false,
             false,
             false,
@@ -61,15 +79,15 @@ fn product(
 /// C ← A·Bᵀ, with A `m × k` (row stride `lda`), B `n × k` (row stride `ldb`) and C `m × n`
 /// (row stride `ldc`), all row-major.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn a_bt(
+pub(crate) fn a_bt<T: Real>(
     m: usize,
     n: usize,
     k: usize,
-    a: &[f32],
+    a: &[T],
     lda: usize,
-    b: &[f32],
+    b: &[T],
     ldb: usize,
-    c: &mut [f32],
+    c: &mut [T],
     ldc: usize,
 ) {
     assert!(k <= lda && k <= ldb);
@@ -79,15 +97,15 @@ pub(crate) fn a_bt(
 /// C ← A·B, with A `m × k` (row stride `lda`), B `k × n` (row stride `ldb`) and C `m × n`
 /// (row stride `ldc`), all row-major.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn a_b(
+pub(crate) fn a_b<T: Real>(
     m: usize,
     n: usize,
     k: usize,
-    a: &[f32],
+    a: &[T],
     lda: usize,
-    b: &[f32],
+    b: &[T],
     ldb: usize,
-    c: &mut [f32],
+    c: &mut [T],
     ldc: usize,
 ) {
     assert!(k <= lda && n <= ldb);
@@ -97,15 +115,15 @@ pub(crate) fn a_b(
 /// C ← Aᵀ·B, with A `k × m` (row stride `lda`), B `k × n` (row stride `ldb`) and C `m × n`
 /// (row stride `ldc`), all row-major.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn at_b(
+pub(crate) fn at_b<T: Real>(
     m: usize,
     n: usize,
     k: usize,
-    a: &[f32],
+    a: &[T],
     lda: usize,
-    b: &[f32],
+    b: &[T],
     ldb: usize,
-    c: &mut [f32],
+    c: &mut [T],
     ldc: usize,
 ) {
     assert!(m <= lda && n <= ldb);
@@ -147,6 +165,13 @@ mod tests {
                 assert_eq!(c2[i * n + j], want);
                 assert_eq!(c3[i * n + j], want);
             }
+        }
+        let a64: Vec<f64> = a.iter().map(|v| *v as f64).collect();
+        let b64: Vec<f64> = b.iter().map(|v| *v as f64).collect();
+        let mut c4 = vec![f64::NAN; m * n];
+        a_b(m, n, k, &a64, k, &b64, n, &mut c4, n);
+        for (x, y) in c2.iter().zip(&c4) {
+            assert_eq!(*x as f64, *y);
         }
     }
 }

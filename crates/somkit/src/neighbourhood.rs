@@ -100,7 +100,7 @@ impl Neighbourhood {
         }
         let s2 = sigma * sigma;
         match self.kernel {
-            Kernel::Gaussian => (-d2 / (2.0 * s2)).exp(),
+            Kernel::Gaussian => gaussian(d2 / (2.0 * s2)),
             Kernel::Bubble => {
                 if d2 <= s2 {
                     1.0
@@ -108,9 +108,25 @@ impl Neighbourhood {
                     0.0
                 }
             }
-            Kernel::MexicanHat => (1.0 - d2 / s2) * (-d2 / (2.0 * s2)).exp(),
+            Kernel::MexicanHat => (1.0 - d2 / s2) * gaussian(d2 / (2.0 * s2)),
             Kernel::Triangle => (1.0 - d2.sqrt() / sigma).max(0.0),
         }
+    }
+}
+
+/// Gaussian exponents beyond this (weights below 2⁻³⁰⁰, about 5·10⁻⁹¹) give exactly 0.
+///
+/// Products of two such weights and of any f32 value are then normal f64 numbers, so no
+/// caller computes with subnormal numbers; e⁻ˣ itself would be subnormal from x ≈ 708.
+pub(crate) const MAX_EXPONENT: f64 = 207.944_154_167_983_6; // 300 · ln 2
+
+/// e⁻ˣ for x ≥ 0, and 0 beyond [`MAX_EXPONENT`].
+#[inline]
+pub(crate) fn gaussian(x: f64) -> f64 {
+    if x > MAX_EXPONENT {
+        0.0
+    } else {
+        (-x).exp()
     }
 }
 
@@ -123,7 +139,7 @@ impl Neighbourhood {
 pub(crate) struct WeightTable {
     neighbourhood: Neighbourhood,
     sigma: f64,
-    table: Vec<f32>,
+    table: Vec<f64>,
 }
 
 /// Largest table kept (entries).
@@ -135,7 +151,7 @@ impl WeightTable {
         let len = (4.0 * max_d2).round() + 1.0;
         let table = if len <= MAX_TABLE as f64 {
             (0..len as usize)
-                .map(|q| neighbourhood.weight_sq(q as f64 / 4.0, sigma) as f32)
+                .map(|q| neighbourhood.weight_sq(q as f64 / 4.0, sigma))
                 .collect()
         } else {
             Vec::new()
@@ -149,10 +165,10 @@ impl WeightTable {
 
     /// h for squared grid distance `d2`.
     #[inline]
-    pub(crate) fn weight_sq(&self, d2: f64) -> f32 {
+    pub(crate) fn weight_sq(&self, d2: f64) -> f64 {
         match self.table.get((4.0 * d2).round() as usize) {
             Some(&h) => h,
-            None => self.neighbourhood.weight_sq(d2, self.sigma) as f32,
+            None => self.neighbourhood.weight_sq(d2, self.sigma),
         }
     }
 }
@@ -205,8 +221,21 @@ mod tests {
         let t = WeightTable::new(h, 1.7, 50.0);
         for q in 0..200 {
             let d2 = q as f64 / 4.0;
-            assert_eq!(t.weight_sq(d2), h.weight_sq(d2, 1.7) as f32);
+            assert_eq!(t.weight_sq(d2), h.weight_sq(d2, 1.7));
         }
+    }
+
+    #[test]
+    fn far_gaussian_weights_are_exactly_zero_not_subnormal() {
+        let g = Neighbourhood::new(Kernel::Gaussian);
+        let m = Neighbourhood::new(Kernel::MexicanHat);
+        for d in [19.0, 20.0, 20.4, 20.5, 30.0, 40.0, 1e3] {
+            for h in [g.weight(d, 1.0), m.weight(d, 1.0)] {
+                assert!(h == 0.0 || h.is_normal(), "{d}: {h}");
+            }
+        }
+        assert!(g.weight(20.3, 1.0) > 0.0);
+        assert_eq!(g.weight(20.4, 1.0), 0.0);
     }
 
     #[test]

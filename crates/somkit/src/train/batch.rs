@@ -16,14 +16,21 @@
 //! rounding. With missing values the counts are kept per component, so that a missing
 //! component neither adds to the sum nor to the count. A unit whose denominator is not
 //! positive (no data within reach, or a mexican hat's negative lobe) keeps its weights.
+//!
+//! The neighbourhood sums are computed in f64 from the f32 copy of the sums: a product of
+//! a neighbourhood weight (0 or at least 2⁻³⁰⁰, see
+//! [`crate::neighbourhood::MAX_EXPONENT`]), another such factor and an f32 value is a
+//! normal f64 number, so no product is subnormal whatever the data. The buffers are those
+//! the f32 version had: the f32 copy of the sums, and one f64 product beside it.
 
 use rayon::prelude::*;
 
 use super::sums::{batch_sums, BatchSums};
 use crate::data::Samples;
 use crate::grid::{Grid, Topology};
+use crate::kernels;
 use crate::matmul;
-use crate::neighbourhood::{Kernel, Neighbourhood, WeightTable};
+use crate::neighbourhood::{gaussian, Kernel, Neighbourhood, WeightTable};
 use crate::som::Som;
 
 /// Rows of H per dense product (one rayon task each).
@@ -55,8 +62,8 @@ impl BatchSums {
         let mut s = Vec::with_capacity(won.len() * dim);
         let mut c = Vec::with_capacity(won.len() * cc);
         for &k in &won {
-            s.extend(sums[k * dim..(k + 1) * dim].iter().map(|v| *v as f32));
-            c.extend(counts[k * cc..(k + 1) * cc].iter().map(|v| *v as f32));
+            s.extend(sums[k * dim..(k + 1) * dim].iter().map(|v| normal_f32(*v)));
+            c.extend(counts[k * cc..(k + 1) * cc].iter().map(|v| normal_f32(*v)));
         }
         UnitSums {
             won,
@@ -64,6 +71,16 @@ impl BatchSums {
             counts: c,
             count_cols: cc,
         }
+    }
+}
+
+/// `v` as f32, or 0 where that would be subnormal.
+fn normal_f32(v: f64) -> f32 {
+    let v = v as f32;
+    if v.abs() < f32::MIN_POSITIVE {
+        0.0
+    } else {
+        v
     }
 }
 
@@ -75,6 +92,8 @@ pub(super) fn epoch(som: &mut Som, data: &Samples, neighbourhood: &Neighbourhood
 
 /// Replaces the codebook by the neighbourhood-weighted means of `sums` at radius `sigma`.
 pub(super) fn apply(som: &mut Som, sums: &UnitSums, neighbourhood: &Neighbourhood, sigma: f64) {
+    // Units out of reach keep their weights: flush those a caller may have given.
+    kernels::flush_all(som.codebook_mut());
     let way = choose(som.grid(), neighbourhood, sigma, sums.won.len());
     smooth(som, sums, neighbourhood, sigma, way);
 }
@@ -142,20 +161,27 @@ fn dense_is_cheaper(grid: &Grid, radius: f64, won: usize) -> bool {
 
 /// New weights of unit `k` from numerator and denominator(s); keeps `w` where the
 /// denominator is not positive.
-fn set_mean(w: &mut [f32], num: &[f32], den: &[f32]) {
+fn set_mean(w: &mut [f32], num: &[f64], den: &[f64]) {
     if den.len() == 1 {
         if den[0] > 0.0 {
             let inv = 1.0 / den[0];
             for (wi, ni) in w.iter_mut().zip(num) {
-                *wi = ni * inv;
+                *wi = kernels::flush((ni * inv) as f32);
             }
         }
     } else {
         for ((wi, ni), di) in w.iter_mut().zip(num).zip(den) {
             if *di > 0.0 {
-                *wi = ni / di;
+                *wi = kernels::flush((ni / di) as f32);
             }
         }
+    }
+}
+
+/// acc ← acc + h·x, in f64.
+fn add_scaled(acc: &mut [f64], x: &[f32], h: f64) {
+    for (a, xi) in acc.iter_mut().zip(x) {
+        *a += h * *xi as f64;
     }
 }
 
@@ -172,8 +198,8 @@ fn smooth_gather(som: &mut Som, sums: &UnitSums, table: &WeightTable, radius: f6
         .enumerate()
         .with_min_len(16)
         .for_each(|(k, w)| {
-            let mut num = vec![0f32; dim];
-            let mut den = vec![0f32; cc];
+            let mut num = vec![0f64; dim];
+            let mut den = vec![0f64; cc];
             grid.for_each_within(k, radius, |j, d2| {
                 let r = slot[j];
                 if r == usize::MAX {
@@ -183,8 +209,8 @@ fn smooth_gather(som: &mut Som, sums: &UnitSums, table: &WeightTable, radius: f6
                 if h == 0.0 {
                     return;
                 }
-                crate::kernels::add_scaled(&mut num, &sums.sums[r * dim..(r + 1) * dim], h);
-                crate::kernels::add_scaled(&mut den, &sums.counts[r * cc..(r + 1) * cc], h);
+                add_scaled(&mut num, &sums.sums[r * dim..(r + 1) * dim], h);
+                add_scaled(&mut den, &sums.counts[r * cc..(r + 1) * cc], h);
             });
             set_mean(w, &num, &den);
         });
@@ -197,10 +223,14 @@ fn smooth_dense(som: &mut Som, sums: &UnitSums, table: &WeightTable) {
     let won = sums.won.len();
     // B = [S | n]: winners × (dim + count columns).
     let cols = dim + cc;
-    let mut b = vec![0f32; won * cols];
+    let mut b = vec![0f64; won * cols];
     for r in 0..won {
-        b[r * cols..r * cols + dim].copy_from_slice(&sums.sums[r * dim..(r + 1) * dim]);
-        b[r * cols + dim..(r + 1) * cols].copy_from_slice(&sums.counts[r * cc..(r + 1) * cc]);
+        let row = &mut b[r * cols..(r + 1) * cols];
+        let values = sums.sums[r * dim..(r + 1) * dim].iter();
+        let counts = sums.counts[r * cc..(r + 1) * cc].iter();
+        for (v, x) in row.iter_mut().zip(values.chain(counts)) {
+            *v = *x as f64;
+        }
     }
     som.codebook_mut()
         .par_chunks_mut(dim * DENSE_ROW_BLOCK)
@@ -208,13 +238,13 @@ fn smooth_dense(som: &mut Som, sums: &UnitSums, table: &WeightTable) {
         .for_each(|(block, out)| {
             let first = block * DENSE_ROW_BLOCK;
             let rows = out.len() / dim;
-            let mut h = vec![0f32; rows * won];
+            let mut h = vec![0f64; rows * won];
             for i in 0..rows {
                 for (r, &j) in sums.won.iter().enumerate() {
                     h[i * won + r] = table.weight_sq(grid.squared_distance(first + i, j));
                 }
             }
-            let mut c = vec![0f32; rows * cols];
+            let mut c = vec![0f64; rows * cols];
             matmul::a_b(rows, cols, won, &h, won, &b, cols, &mut c, cols);
             for i in 0..rows {
                 let row = &c[i * cols..(i + 1) * cols];
@@ -224,49 +254,61 @@ fn smooth_dense(som: &mut Som, sums: &UnitSums, table: &WeightTable) {
 }
 
 /// The separable gaussian: H·B = (G_rows ⊗ G_cols)·B, first along columns within each
-/// grid row, then along rows.
+/// grid row (into T, f64), then along rows, a block of grid rows per task, each block's
+/// means written straight into the codebook.
 fn smooth_separable(som: &mut Som, sums: &UnitSums, sigma: f64) {
     let dim = som.dim();
     let grid = *som.grid();
     let (rows, cols) = (grid.rows(), grid.cols());
     let cc = sums.count_cols;
     let width = dim + cc;
-    let axis = |n: usize| -> Vec<f32> {
-        let mut g = vec![0f32; n * n];
+    let axis = |n: usize| -> Vec<f64> {
+        let mut g = vec![0f64; n * n];
         for a in 0..n {
             for b in 0..n {
                 let mut d = a.abs_diff(b) as f64;
                 if grid.is_toroidal() {
                     d = d.min(n as f64 - d);
                 }
-                g[a * n + b] = (-(d * d) / (2.0 * sigma * sigma)).exp() as f32;
+                g[a * n + b] = gaussian(d * d / (2.0 * sigma * sigma));
             }
         }
         g
     };
     let (g_rows, g_cols) = (axis(rows), axis(cols));
-    // B = [S | n] for every unit (zero for units that won nothing).
-    let mut b = vec![0f32; grid.len() * width];
+    // Where each unit's sums are in `sums`, if it won anything.
+    let mut slot = vec![usize::MAX; grid.len()];
     for (r, &j) in sums.won.iter().enumerate() {
-        b[j * width..j * width + dim].copy_from_slice(&sums.sums[r * dim..(r + 1) * dim]);
-        b[j * width + dim..(j + 1) * width].copy_from_slice(&sums.counts[r * cc..(r + 1) * cc]);
+        slot[j] = r;
     }
-    // Along columns: T[r] = G_cols · B[r], each grid row a (cols × width) block.
+    // Along columns: T[r] = G_cols · B[r], B[r] = [S | n] of grid row r (zero for units
+    // that won nothing), each a (cols × width) block.
     let row_len = cols * width;
-    let mut t = vec![0f32; grid.len() * width];
-    t.par_chunks_mut(row_len)
-        .zip(b.par_chunks(row_len))
-        .for_each(|(t_r, b_r)| {
-            matmul::a_b(cols, width, cols, &g_cols, cols, b_r, width, t_r, width);
-        });
-    drop(b);
+    let mut t = vec![0f64; grid.len() * width];
+    t.par_chunks_mut(row_len).enumerate().for_each(|(r, t_r)| {
+        let mut b_r = vec![0f64; row_len];
+        for c in 0..cols {
+            let at = slot[r * cols + c];
+            if at == usize::MAX {
+                continue;
+            }
+            let row = &mut b_r[c * width..(c + 1) * width];
+            let values = sums.sums[at * dim..(at + 1) * dim].iter();
+            let counts = sums.counts[at * cc..(at + 1) * cc].iter();
+            for (v, x) in row.iter_mut().zip(values.chain(counts)) {
+                *v = *x as f64;
+            }
+        }
+        matmul::a_b(cols, width, cols, &g_cols, cols, &b_r, width, t_r, width);
+    });
     // Along rows: out = G_rows · T, with T seen as rows × (cols·width).
-    let mut out = vec![0f32; grid.len() * width];
-    out.par_chunks_mut(row_len * SEPARABLE_ROW_BLOCK)
+    som.codebook_mut()
+        .par_chunks_mut(cols * dim * SEPARABLE_ROW_BLOCK)
         .enumerate()
-        .for_each(|(block, out_block)| {
+        .for_each(|(block, codebook)| {
             let first = block * SEPARABLE_ROW_BLOCK;
-            let m = out_block.len() / row_len;
+            let m = codebook.len() / (cols * dim);
+            let mut out = vec![0f64; m * row_len];
             matmul::a_b(
                 m,
                 row_len,
@@ -275,14 +317,13 @@ fn smooth_separable(som: &mut Som, sums: &UnitSums, sigma: f64) {
                 rows,
                 &t,
                 row_len,
-                out_block,
+                &mut out,
                 row_len,
             );
+            for (w, row) in codebook.chunks_exact_mut(dim).zip(out.chunks_exact(width)) {
+                set_mean(w, &row[..dim], &row[dim..]);
+            }
         });
-    som.codebook_mut()
-        .par_chunks_mut(dim)
-        .zip(out.par_chunks(width))
-        .for_each(|(w, row)| set_mean(w, &row[..dim], &row[dim..]));
 }
 
 /// Grid rows per task in the second separable product.

@@ -24,6 +24,7 @@
 
 mod batch;
 mod online;
+mod steps;
 mod sums;
 
 pub use sums::BatchSums;

@@ -1,27 +1,37 @@
 //! One epoch of online training.
 //!
 //! For every sample: find the best-matching unit, then pull every unit inside the
-//! neighbourhood's support towards the sample. Small supports are visited directly on the
-//! grid; large ones update the codebook in parallel, one unit per task, so the result does
+//! neighbourhood's support towards the sample, unit k by its step sₖ = α·h (see
+//! [`super::steps`]). The update and the next sample's search share one pass over the
+//! codebook: the next winner is searched among the weights just updated, exactly as two
+//! passes would. Large maps do that pass in parallel, one chunk of units per thread, and
+//! every unit's score is computed the same way whatever the chunking, so the result does
 //! not depend on the number of threads.
+//!
+//! Three shapes of that pass, by dimension (euclidean distance, no missing values):
+//!
+//! * up to [`kernels::SMALL_DIM`] — the units of each span are pulled in one loop that
+//!   runs across units, then the search scores blocks of units the same way;
+//! * from [`FUSED_MIN_DIM`] — each unit is pulled and scored in one pass over its weights;
+//! * in between — each pulled unit, then the search.
+//!
+//! Other distances and missing values take the general path: pull, then search.
 
 use rand::seq::SliceRandom;
 use rayon::prelude::*;
 
-use super::{Order, TimeUnit, Trainer, MIN_SIGMA};
+use super::steps::StepWeights;
+use super::{Order, Trainer, MIN_SIGMA};
 use crate::bmu::{best_unit, better};
 use crate::data::Samples;
 use crate::distance::VectorDistance;
-use crate::grid::{Grid, Topology};
 use crate::kernels;
-use crate::neighbourhood::Kernel;
-use crate::neighbourhood::WeightTable;
 use crate::som::Som;
 
-/// Units × dimension per update above which the update runs in parallel (below it,
-/// waking a second thread costs more than it saves).
-const PARALLEL_UPDATE_WORK: usize = 1 << 20;
-/// From this dimension up, the update and the next search share one pass.
+/// Units × dimension per update above which the pass runs in parallel (below it, waking a
+/// second thread costs more than it saves).
+const PARALLEL_UPDATE_WORK: usize = 1 << 18;
+/// From this dimension up, each unit's update and score share one pass.
 const FUSED_MIN_DIM: usize = 32;
 /// Progress is reported every this many samples.
 const PROGRESS_EVERY: usize = 1024;
@@ -60,93 +70,35 @@ pub(super) fn present(
     progress: &mut dyn FnMut(u64),
 ) -> (f64, f64) {
     let config = &trainer.config;
-    let n = data.len();
-    let dim = som.dim();
     let grid = *som.grid();
     let metric = som.distance();
-    let mut missing = vec![false; n];
+    let mut missing = vec![false; data.len()];
     for &i in data.missing_rows() {
         missing[i] = true;
     }
-    let diameter = grid.diameter();
-    let max_d2 = diameter * diameter;
-    let mut weights = vec![0f32; grid.len()];
-    let mut touched: Vec<usize> = Vec::new();
+    // A codebook given by the caller may hold subnormal weights: flush them once.
+    kernels::flush_all(som.codebook_mut());
+    let mut steps = StepWeights::new(&grid);
     let (mut lr, mut sigma) = (0.0, 0.0);
-    // With σ fixed for the epoch a lookup table pays; with σ changing every step, a table
-    // would cost more than the few weights each step needs.
-    let sigma_per_epoch = config.time_unit == TimeUnit::Epoch;
-    let mut table_sigma = f64::NAN;
-    let mut table = WeightTable::new(config.neighbourhood, 1.0, 0.0);
-    let separable = grid.topology() == Topology::Rectangular
-        && config.neighbourhood.kernel() == Kernel::Gaussian;
-    let (mut axis_rows, mut axis_cols) = (vec![0f32; grid.rows()], vec![0f32; grid.cols()]);
     let Some(&first) = order.first() else {
         return (lr, sigma);
     };
-    // Large vectors: each step's update and the next step's search share one pass over the
-    // codebook (the next winner is searched among the weights just updated, exactly as two
-    // passes would), halving the memory traffic.
-    let fuse = dim >= FUSED_MIN_DIM;
     let mut winner = best_unit(data.row(first), som.codebook_ref(), metric, missing[first]).0;
     for (step, &i) in order.iter().enumerate() {
         let (t, total) = time(step);
         lr = config.learning_rate.value(t, total);
         sigma = trainer.radius().value(t, total).max(MIN_SIGMA);
-        if sigma_per_epoch && sigma != table_sigma {
-            table = WeightTable::new(config.neighbourhood, sigma, max_d2);
-            table_sigma = sigma;
-        }
-        let x = data.row(i);
-        let radius = config.neighbourhood.support_radius(sigma).min(diameter);
-        // Collect the support's weights first; visiting the grid costs no D.
-        touched.clear();
-        let neighbourhood = &config.neighbourhood;
-        if separable && radius >= diameter && !sigma_per_epoch {
-            // h = g(Δrow)·g(Δcol): rows + cols exponentials instead of one per unit.
-            separable_weights(&grid, winner, sigma, &mut axis_rows, &mut axis_cols);
-            let cols = grid.cols();
-            for (k, w) in weights.iter_mut().enumerate() {
-                let h = axis_rows[k / cols] * axis_cols[k % cols];
-                if h != 0.0 {
-                    *w = h;
-                    touched.push(k);
-                }
-            }
-        } else {
-            grid.for_each_within(winner, radius, |k, d2| {
-                let h = if sigma_per_epoch {
-                    table.weight_sq(d2)
-                } else {
-                    neighbourhood.weight_sq(d2, sigma) as f32
-                };
-                if h != 0.0 {
-                    weights[k] = h;
-                    touched.push(k);
-                }
-            });
-        }
-        let step_update = Update {
-            x,
-            alpha: lr as f32,
-            weights: &weights,
+        steps.fill(&grid, &config.neighbourhood, winner, lr, sigma);
+        let update = Update {
+            x: data.row(i),
             missing: missing[i],
+            steps: &steps,
         };
         let next = order.get(step + 1).map(|&j| (data.row(j), missing[j]));
-        match next {
-            Some((y, y_missing)) if fuse => {
-                winner = update_and_search(som, &step_update, y, y_missing, metric);
-            }
-            _ => {
-                update(som, &step_update, &touched);
-                if let Some((y, y_missing)) = next {
-                    winner = best_unit(y, som.codebook_ref(), metric, y_missing).0;
-                }
-            }
+        if let Some(found) = update_and_search(som, &update, next, metric) {
+            winner = found;
         }
-        for &k in &touched {
-            weights[k] = 0.0;
-        }
+        steps.clear();
         if (step + 1) % PROGRESS_EVERY == 0 || step + 1 == order.len() {
             progress((step + 1) as u64);
         }
@@ -154,109 +106,147 @@ pub(super) fn present(
     (lr, sigma)
 }
 
-/// One step's pull: every unit k moves by `alpha · weights[k]` towards `x`.
+/// One step's pull: every unit k moves by `steps.steps[k]` towards `x`.
 struct Update<'a> {
     x: &'a [f32],
-    alpha: f32,
-    weights: &'a [f32],
     missing: bool,
+    steps: &'a StepWeights,
 }
 
-/// Applies the pull to the `touched` units (in parallel when the work is large).
-fn update(som: &mut Som, u: &Update, touched: &[usize]) {
+/// Applies the pull and finds the winner of the next sample `(y, y_missing)`, if any.
+fn update_and_search(
+    som: &mut Som,
+    u: &Update,
+    next: Option<(&[f32], bool)>,
+    metric: VectorDistance,
+) -> Option<usize> {
     let dim = som.dim();
-    let codebook = som.codebook_mut();
-    if touched.len() * dim >= PARALLEL_UPDATE_WORK {
-        codebook
-            .par_chunks_mut(dim)
-            .enumerate()
-            .with_min_len((PARALLEL_UPDATE_WORK / 4 / dim).max(1))
-            .for_each(|(k, w)| {
-                let h = u.weights[k];
-                if h != 0.0 {
-                    pull(w, u.x, u.alpha * h, u.missing);
-                }
-            });
-    } else {
-        for &k in touched {
-            pull(
-                &mut codebook[k * dim..(k + 1) * dim],
-                u.x,
-                u.alpha * u.weights[k],
-                u.missing,
-            );
+    let plain = metric == VectorDistance::Euclidean && !u.missing;
+    match next {
+        Some((y, false)) if plain && dim <= kernels::SMALL_DIM => {
+            pull_spans_across_units(som, u);
+            Some(best_unit(y, som.codebook_ref(), metric, false).0)
+        }
+        Some((y, false)) if plain && dim >= FUSED_MIN_DIM => Some(fused_pass(som, u, y)),
+        Some((y, y_missing)) if dim >= FUSED_MIN_DIM => {
+            Some(fused_pass_general(som, u, y, y_missing, metric))
+        }
+        _ => {
+            if plain && dim <= kernels::SMALL_DIM {
+                pull_spans_across_units(som, u);
+            } else {
+                pull_spans(som, u);
+            }
+            next.map(|(y, y_missing)| best_unit(y, som.codebook_ref(), metric, y_missing).0)
         }
     }
 }
 
-/// Applies the pull and, in the same pass, finds the unit nearest to the next sample `y`
-/// among the updated weights. Ties go to the lowest index; chunks are one per thread and
-/// every score is computed as in [`best_unit`], so the answer does not depend on the
-/// thread count.
-fn update_and_search(
+/// Small dimensions: each span in one loop across its units.
+fn pull_spans_across_units(som: &mut Som, u: &Update) {
+    let dim = som.dim();
+    let codebook = som.codebook_mut();
+    for &(a, b) in &u.steps.spans {
+        kernels::pull_units(&mut codebook[a * dim..b * dim], &u.steps.steps[a..b], u.x);
+    }
+}
+
+/// Pulls every unit of the spans that has a step (in parallel when the work is large).
+fn pull_spans(som: &mut Som, u: &Update) {
+    let dim = som.dim();
+    let touched: usize = u.steps.spans.iter().map(|(a, b)| b - a).sum();
+    let codebook = som.codebook_mut();
+    if touched * dim >= PARALLEL_UPDATE_WORK {
+        codebook
+            .par_chunks_mut(dim)
+            .enumerate()
+            .with_min_len((PARALLEL_UPDATE_WORK / 4 / dim).max(1))
+            .for_each(|(k, w)| pull(w, u, u.steps.steps[k]));
+    } else {
+        for &(a, b) in &u.steps.spans {
+            for k in a..b {
+                pull(&mut codebook[k * dim..(k + 1) * dim], u, u.steps.steps[k]);
+            }
+        }
+    }
+}
+
+#[inline]
+fn pull(w: &mut [f32], u: &Update, s: f32) {
+    if s == 0.0 {
+        return;
+    }
+    if u.missing {
+        kernels::pull_towards_observed(w, u.x, s);
+    } else {
+        kernels::pull_towards(w, u.x, s);
+    }
+}
+
+/// Euclidean, no missing values: each unit pulled and scored against `y` in one pass.
+fn fused_pass(som: &mut Som, u: &Update, y: &[f32]) -> usize {
+    let steps = &u.steps.steps;
+    in_chunks(som, &|first, chunk, dim| {
+        let mut best = (first, f32::INFINITY);
+        for (k, w) in chunk.chunks_exact_mut(dim).enumerate() {
+            let s = steps[first + k];
+            let score = if s != 0.0 {
+                kernels::pull_then_distance(w, u.x, s, y)
+            } else {
+                kernels::squared_distance(y, w)
+            };
+            if score < best.1 {
+                best = (first + k, score);
+            }
+        }
+        best
+    })
+}
+
+/// Any distance, missing values allowed: the pull, then the score, unit by unit.
+fn fused_pass_general(
     som: &mut Som,
     u: &Update,
     y: &[f32],
     y_missing: bool,
     metric: VectorDistance,
 ) -> usize {
-    let dim = som.dim();
-    let units = som.units();
-    let scan = |first: usize, chunk: &mut [f32]| {
+    in_chunks(som, &|first, chunk, dim| {
         let mut best = (first, f32::INFINITY);
         for (k, w) in chunk.chunks_exact_mut(dim).enumerate() {
-            let h = u.weights[first + k];
-            if h != 0.0 {
-                pull(w, u.x, u.alpha * h, u.missing);
-            }
-            let s = if y_missing {
+            pull(w, u, u.steps.steps[first + k]);
+            let score = if y_missing {
                 metric.score_with_missing(y, w)
             } else {
                 metric.score(y, w)
             };
-            if s < best.1 {
-                best = (first + k, s);
+            if score < best.1 {
+                best = (first + k, score);
             }
         }
         best
-    };
+    })
+}
+
+/// Scores a chunk of units: (first unit, their weights, dim) → the best (unit, score).
+type ChunkScan<'a> = dyn Fn(usize, &mut [f32], usize) -> (usize, f32) + Sync + 'a;
+
+/// Runs `scan(first unit, units, dim)` over the codebook, in one chunk per thread when
+/// the work is large, and returns the best unit found (the lowest score, then the lowest
+/// index: the same answer whatever the chunking).
+fn in_chunks(som: &mut Som, scan: &ChunkScan) -> usize {
+    let dim = som.dim();
+    let units = som.units();
     let codebook = som.codebook_mut();
     if units * dim < PARALLEL_UPDATE_WORK {
-        return scan(0, codebook).0;
+        return scan(0, codebook, dim).0;
     }
     let threads = rayon::current_num_threads().max(1);
     let chunk_units = units.div_ceil(threads).max(64);
     codebook
         .par_chunks_mut(chunk_units * dim)
         .enumerate()
-        .map(|(c, chunk)| scan(c * chunk_units, chunk))
+        .map(|(c, chunk)| scan(c * chunk_units, chunk, dim))
         .reduce(|| (usize::MAX, f32::INFINITY), better)
         .0
-}
-
-/// The gaussian's factors along each axis for a winner: g(Δ) = exp(−Δ²/(2σ²)), with
-/// wrapped Δ on toroidal grids.
-fn separable_weights(grid: &Grid, winner: usize, sigma: f64, rows: &mut [f32], cols: &mut [f32]) {
-    let (wr, wc) = grid.coords(winner);
-    let fill = |axis: &mut [f32], centre: usize| {
-        let n = axis.len();
-        for (i, g) in axis.iter_mut().enumerate() {
-            let mut d = i.abs_diff(centre) as f64;
-            if grid.is_toroidal() {
-                d = d.min(n as f64 - d);
-            }
-            *g = (-(d * d) / (2.0 * sigma * sigma)).exp() as f32;
-        }
-    };
-    fill(rows, wr);
-    fill(cols, wc);
-}
-
-#[inline]
-fn pull(w: &mut [f32], x: &[f32], s: f32, missing: bool) {
-    if missing {
-        kernels::pull_towards_observed(w, x, s);
-    } else {
-        kernels::pull_towards(w, x, s);
-    }
 }

@@ -168,29 +168,119 @@ fn batch_training_matches_naive_over_epochs_with_missing_values() {
 
 #[test]
 fn online_training_matches_the_naive_loop() {
-    let dim = 3;
-    let x = random_values(30 * dim, 4);
-    let data = Samples::new(&x, dim).unwrap();
-    for grid in grids() {
-        for (kernel, order) in [
-            (Kernel::Gaussian, Order::Shuffled),
-            (Kernel::Bubble, Order::Sequential),
-            (Kernel::MexicanHat, Order::Shuffled),
-            (Kernel::Triangle, Order::Sequential),
-        ] {
-            let trainer = TrainConfig::online(3)
-                .neighbourhood(Neighbourhood::new(kernel))
-                .order(order)
-                .learning_rate(Schedule::inverse(0.5, 45.0))
-                .radius(Schedule::linear(2.5, 0.5))
-                .seed(9)
-                .check(&grid)
-                .unwrap();
-            let mut som = Som::initialised(grid, &data, &Init::Uniform, 1).unwrap();
-            let want = naive_online(&trainer, &som, &data);
-            trainer.train(&mut som, &data, &mut ()).unwrap();
-            assert_close(som.codebook(), &want, 2e-4, &format!("{grid:?} {kernel:?}"));
+    // Dimensions for each shape of the update pass: across units, unit by unit, fused.
+    for dim in [3, 12, 70] {
+        let x = random_values(30 * dim, 4);
+        let data = Samples::new(&x, dim).unwrap();
+        for grid in grids() {
+            for (kernel, order, cutoff) in [
+                (Kernel::Gaussian, Order::Shuffled, None),
+                (Kernel::Gaussian, Order::Sequential, Some(1.5)),
+                (Kernel::Bubble, Order::Sequential, None),
+                (Kernel::MexicanHat, Order::Shuffled, None),
+                (Kernel::Triangle, Order::Sequential, Some(0.8)),
+            ] {
+                let mut h = Neighbourhood::new(kernel);
+                if let Some(c) = cutoff {
+                    h = h.with_cutoff(c).unwrap();
+                }
+                let trainer = TrainConfig::online(3)
+                    .neighbourhood(h)
+                    .order(order)
+                    .learning_rate(Schedule::inverse(0.5, 45.0))
+                    .radius(Schedule::linear(2.5, 0.5))
+                    .seed(9)
+                    .check(&grid)
+                    .unwrap();
+                let mut som = Som::initialised(grid, &data, &Init::Uniform, 1).unwrap();
+                let want = naive_online(&trainer, &som, &data);
+                trainer.train(&mut som, &data, &mut ()).unwrap();
+                let what = format!("dim {dim} {grid:?} {kernel:?} {cutoff:?}");
+                assert_close(som.codebook(), &want, 2e-4, &what);
+            }
         }
+    }
+}
+
+/// Data in which some components are 0 in every sample and the others often: the units'
+/// weights for them decay geometrically towards 0, through the subnormal range unless
+/// flushed.
+fn data_with_exact_zeros(n: usize, dim: usize, seed: u64) -> Vec<f32> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..n * dim)
+        .map(|i| {
+            let c = i % dim;
+            if c.is_multiple_of(3) || rng.random::<f32>() < 0.6 {
+                0.0
+            } else {
+                rng.random::<f32>()
+            }
+        })
+        .collect()
+}
+
+fn assert_no_subnormal(codebook: &[f32], what: &str) {
+    let bad = codebook
+        .iter()
+        .filter(|w| **w != 0.0 && !w.is_normal())
+        .count();
+    assert_eq!(bad, 0, "{what}: {bad} subnormal weights");
+    // The decay did reach the floor: the test saw the range it guards.
+    assert!(codebook.contains(&0.0), "{what}: no weight decayed to 0");
+}
+
+/// Regression: weights for components that are 0 in every sample decayed into subnormal
+/// numbers, which made online training on MNIST about ten times slower.
+#[test]
+fn training_on_exact_zeros_leaves_no_subnormal_weight_with_any_kernel() {
+    let grids = [
+        Grid::rectangular(9, 11).unwrap(),
+        Grid::hexagonal(8, 7).unwrap().into_toroidal().unwrap(),
+    ];
+    // One dimension for each kernel shape: across units, unit by unit, fused.
+    for dim in [3, 12, 100] {
+        let x = data_with_exact_zeros(200, dim, dim as u64);
+        let data = Samples::new(&x, dim).unwrap();
+        for grid in grids {
+            let start = Som::initialised(grid, &data, &Init::Samples, 4).unwrap();
+            for config in [
+                TrainConfig::online(8)
+                    .learning_rate(Schedule::inverse(0.5, 400.0))
+                    .radius(Schedule::linear(3.0, 0.5)),
+                TrainConfig::batch(8).radius(Schedule::linear(3.0, 0.3)),
+            ] {
+                let trainer = config.seed(2).check(&grid).unwrap();
+                let mut maps = Vec::new();
+                for isa in crate::kernels::available_isas() {
+                    let mut som = start.clone();
+                    crate::kernels::with_isa(isa, || trainer.train(&mut som, &data, &mut ()))
+                        .unwrap();
+                    let what = format!("dim {dim} {grid:?} {:?} {isa:?}", trainer.config().mode);
+                    assert_no_subnormal(som.codebook(), &what);
+                    maps.push(som);
+                }
+                // The AVX-512, AVX2 and plain kernels give the same bits.
+                for m in &maps[1..] {
+                    assert_eq!(m.codebook(), maps[0].codebook(), "dim {dim} {grid:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_given_subnormal_codebook_is_flushed_by_training() {
+    let grid = Grid::rectangular(3, 3).unwrap();
+    let x = [0.0f32, 1.0, 0.5, 0.25];
+    let data = Samples::new(&x, 2).unwrap();
+    for config in [TrainConfig::online(1), TrainConfig::batch(1)] {
+        let mut som = Som::new(grid, 2, vec![1e-40; 18]).unwrap();
+        config
+            .check(&grid)
+            .unwrap()
+            .train(&mut som, &data, &mut ())
+            .unwrap();
+        assert!(som.codebook().iter().all(|w| *w == 0.0 || w.is_normal()));
     }
 }
 
@@ -273,6 +363,19 @@ fn results_do_not_depend_on_the_thread_count() {
     let x = random_values(700 * dim, 5);
     let data = Samples::new(&x, dim).unwrap();
     let grid = Grid::rectangular(30, 40).unwrap(); // big enough for the parallel paths
+                                                   // The small-dimension pass too, on a map large enough to split its search.
+    let small = random_values(300 * 3, 15);
+    let small = Samples::new(&small, 3).unwrap();
+    let big_grid = Grid::rectangular(600, 600).unwrap();
+    let trainer = TrainConfig::online(1).seed(3).check(&big_grid).unwrap();
+    let run = |threads| {
+        in_pool(threads, || {
+            let mut som = Som::initialised(big_grid, &small, &Init::Uniform, 0).unwrap();
+            trainer.train(&mut som, &small, &mut ()).unwrap();
+            som
+        })
+    };
+    assert_eq!(run(1).codebook(), run(2).codebook(), "small dimension");
     for config in [
         TrainConfig::online(1).learning_rate(Schedule::linear(0.5, 0.05)),
         TrainConfig::batch(3),

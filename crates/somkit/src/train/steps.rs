@@ -1,0 +1,397 @@
+//! One online step's pull on every unit: sₖ = α·h(d(winner, k), σ).
+//!
+//! The gaussian factorises along the grid's axes, exp(−d²/2σ²) = g(Δrow)·g(Δcol), on every
+//! grid of the library: hexagonal rows only shift the column offsets by a half, and a torus
+//! takes each offset the shorter way round on its own axis. A step therefore needs one
+//! factor per row and one per column (two per column on hexagonal grids, for rows of the
+//! winner's parity and the others), computed by the recurrence
+//! g(k + 1) = g(k)·e^(−c(2k + 1)) without a single `exp` per factor, and then one product
+//! per unit: O(rows + cols) work besides the units themselves. The mexican hat is the same
+//! product times 1 − d²/σ²; the bubble and the triangle need no exponential at all.
+//!
+//! A unit whose step would be below [`STEP_FLOOR`] in magnitude is left alone. That bounds
+//! the support of the gaussian and the mexican hat even without a cut-off, so the units
+//! visited are those of a disc, found row by row as one or two runs of consecutive units
+//! (the spans), and a cut-off only makes the disc smaller.
+
+use crate::grid::{Grid, Topology, Window};
+use crate::kernels::STEP_FLOOR;
+use crate::neighbourhood::{gaussian, Kernel, Neighbourhood, MAX_EXPONENT};
+
+/// The steps of one update and the runs of units they live in.
+#[derive(Debug, Clone)]
+pub(super) struct StepWeights {
+    /// Per unit: its step, 0 outside the spans (and inside them where too small).
+    pub steps: Vec<f32>,
+    /// Runs `first..end` of consecutive units that may have a step.
+    pub spans: Vec<(usize, usize)>,
+    /// α·g(Δrow) by row offset.
+    row_factor: Vec<f64>,
+    /// g(Δcol) by column, for rows of the winner's parity (0) and the others (1).
+    col_factor: [Vec<f64>; 2],
+    /// Δcol² by column, likewise.
+    col_sq: [Vec<f64>; 2],
+    /// g by doubled column offset (scratch for the recurrence).
+    by_offset: Vec<f64>,
+}
+
+impl StepWeights {
+    /// Empty steps for the units of `grid`.
+    pub(super) fn new(grid: &Grid) -> Self {
+        StepWeights {
+            steps: vec![0.0; grid.len()],
+            spans: Vec::new(),
+            row_factor: vec![0.0; grid.rows() + 1],
+            col_factor: [vec![0.0; grid.cols()], vec![0.0; grid.cols()]],
+            col_sq: [vec![0.0; grid.cols()], vec![0.0; grid.cols()]],
+            by_offset: vec![0.0; 2 * grid.cols() + 2],
+        }
+    }
+
+    /// Sets the steps of an update with learning rate `alpha` at radius `sigma` around
+    /// `winner`. The previous steps must have been [`StepWeights::clear`]ed.
+    pub(super) fn fill(
+        &mut self,
+        grid: &Grid,
+        neighbourhood: &Neighbourhood,
+        winner: usize,
+        alpha: f64,
+        sigma: f64,
+    ) {
+        debug_assert!(self.spans.is_empty());
+        let kernel = neighbourhood.kernel();
+        let reach = reach(neighbourhood, alpha, sigma).min(grid.diameter());
+        let separable = matches!(kernel, Kernel::Gaussian | Kernel::MexicanHat);
+        let (rc, cc) = grid.coords(winner);
+        self.columns(grid, rc, cc, sigma, separable);
+        if separable {
+            axis_factors(
+                grid.row_height_sq() / (2.0 * sigma * sigma),
+                &mut self.row_factor,
+            );
+            self.row_factor.iter_mut().for_each(|g| *g *= alpha);
+        }
+        let shape = Shape {
+            kernel,
+            alpha,
+            s2: sigma * sigma,
+            sigma,
+            cut2: neighbourhood.cutoff().map(|c| {
+                let r = c * sigma;
+                r * r
+            }),
+        };
+        // The same slack as `Grid::for_each_within`: the exact edge is the kernel's.
+        let r2 = reach * reach * (1.0 + 1e-12) + 1e-12;
+        let row_reach = (reach / grid.row_height_sq().sqrt())
+            .floor()
+            .min(grid.rows() as f64);
+        let rows = Window::new(rc, row_reach as usize, grid.rows(), grid.is_toroidal());
+        for r in rows.iter() {
+            let dr = grid.row_offset(rc, r);
+            let row_sq = (dr * dr) as f64 * grid.row_height_sq();
+            if row_sq > r2 {
+                continue;
+            }
+            let class = usize::from(grid.column_shift_twice(rc, r) != 0);
+            let half_chord = (r2 - row_sq).sqrt();
+            for (c0, c1) in chord(grid, cc, grid.column_shift_twice(rc, r), half_chord) {
+                let first = r * grid.cols();
+                let row = Row {
+                    row_sq,
+                    factor: self.row_factor[dr.min(grid.rows())],
+                    col_factor: &self.col_factor[class][c0..c1],
+                    col_sq: &self.col_sq[class][c0..c1],
+                };
+                row.steps(&shape, &mut self.steps[first + c0..first + c1]);
+                self.spans.push((first + c0, first + c1));
+            }
+        }
+    }
+
+    /// Resets the steps of the last update to 0.
+    pub(super) fn clear(&mut self) {
+        for (a, b) in self.spans.drain(..) {
+            self.steps[a..b].fill(0.0);
+        }
+    }
+
+    /// The per-column offsets (and gaussian factors) from column `cc` of row `rc`.
+    fn columns(&mut self, grid: &Grid, rc: usize, cc: usize, sigma: f64, separable: bool) {
+        let classes = if grid.topology() == Topology::Hexagonal && grid.rows() > 1 {
+            2
+        } else {
+            1
+        };
+        if separable {
+            axis_factors(1.0 / (8.0 * sigma * sigma), &mut self.by_offset);
+        }
+        for class in 0..classes {
+            // A row of this class: the winner's own, or one next to it.
+            let rb = match class {
+                0 => rc,
+                _ if rc + 1 < grid.rows() => rc + 1,
+                _ => rc - 1,
+            };
+            for c in 0..grid.cols() {
+                let twice = grid.column_offset_twice(rc, cc, rb, c);
+                let dc = twice as f64 / 2.0;
+                self.col_sq[class][c] = dc * dc;
+                if separable {
+                    self.col_factor[class][c] = self.by_offset[twice];
+                }
+            }
+        }
+    }
+}
+
+/// What a unit's step depends on besides its distance.
+struct Shape {
+    kernel: Kernel,
+    alpha: f64,
+    sigma: f64,
+    s2: f64,
+    cut2: Option<f64>,
+}
+
+/// One run of a row: the row's part of d² and factor, the columns' parts.
+struct Row<'a> {
+    row_sq: f64,
+    factor: f64,
+    col_factor: &'a [f64],
+    col_sq: &'a [f64],
+}
+
+impl Row<'_> {
+    /// Writes the steps of the run's units (loops without branches, one per kernel).
+    fn steps(&self, shape: &Shape, out: &mut [f32]) {
+        let cut2 = shape.cut2.unwrap_or(f64::INFINITY);
+        let inside = |d2: f64| if d2 > cut2 { 0.0 } else { 1.0 };
+        let (a, rs) = (self.factor, self.row_sq);
+        let cols = self.col_factor.iter().zip(self.col_sq);
+        match shape.kernel {
+            Kernel::Gaussian => {
+                for (o, (g, q)) in out.iter_mut().zip(cols) {
+                    *o = floored(a * g * inside(rs + q));
+                }
+            }
+            Kernel::MexicanHat => {
+                for (o, (g, q)) in out.iter_mut().zip(cols) {
+                    let d2 = rs + q;
+                    *o = floored(a * g * (1.0 - d2 / shape.s2) * inside(d2));
+                }
+            }
+            Kernel::Bubble => {
+                for (o, q) in out.iter_mut().zip(self.col_sq) {
+                    let d2 = rs + q;
+                    let h = if d2 <= shape.s2 { 1.0 } else { 0.0 };
+                    *o = floored(shape.alpha * h * inside(d2));
+                }
+            }
+            Kernel::Triangle => {
+                for (o, q) in out.iter_mut().zip(self.col_sq) {
+                    let d2 = rs + q;
+                    let h = (1.0 - d2.sqrt() / shape.sigma).max(0.0);
+                    *o = floored(shape.alpha * h * inside(d2));
+                }
+            }
+        }
+    }
+}
+
+/// A step as f32, or 0 below [`STEP_FLOOR`].
+#[inline(always)]
+fn floored(step: f64) -> f32 {
+    if step.abs() < STEP_FLOOR {
+        0.0
+    } else {
+        step as f32
+    }
+}
+
+/// `out[k]` = e^(−c·k²), by g(k + 1) = g(k)·e^(−c(2k + 1)); 0 once it drops below 2⁻³⁰⁰
+/// (see [`MAX_EXPONENT`]), so every factor and every product of two is a normal number.
+fn axis_factors(c: f64, out: &mut [f64]) {
+    out.fill(0.0);
+    let Some(first) = out.first_mut() else {
+        return;
+    };
+    *first = 1.0;
+    let (mut g, mut ratio, step) = (1.0f64, gaussian(c), gaussian(2.0 * c));
+    let floor = (-MAX_EXPONENT).exp();
+    for slot in out.iter_mut().skip(1) {
+        g *= ratio;
+        if g < floor || ratio < floor {
+            break;
+        }
+        *slot = g;
+        ratio *= step;
+    }
+}
+
+/// The runs of columns of a row within `half_chord` of column `cc` (the row shifted by
+/// `shift`/2 relative to the winner's), as one or two ranges `c0..c1`.
+fn chord(
+    grid: &Grid,
+    cc: usize,
+    shift: isize,
+    half_chord: f64,
+) -> impl Iterator<Item = (usize, usize)> {
+    let cols = grid.cols() as isize;
+    // |2(c − cc) + shift| ≤ 2·half_chord.
+    let lo = ((-2.0 * half_chord - shift as f64) / 2.0).ceil() as isize;
+    let hi = ((2.0 * half_chord - shift as f64) / 2.0).floor() as isize;
+    let (lo, hi) = (cc as isize + lo.max(-cols), cc as isize + hi.min(cols));
+    let mut runs = [(0usize, 0usize); 2];
+    if grid.is_toroidal() {
+        if hi - lo + 1 >= cols {
+            runs[0] = (0, cols as usize);
+        } else if lo < 0 {
+            runs = [
+                (0, (hi + 1) as usize),
+                ((lo + cols) as usize, cols as usize),
+            ];
+        } else if hi >= cols {
+            runs = [(0, (hi + 1 - cols) as usize), (lo as usize, cols as usize)];
+        } else {
+            runs[0] = (lo as usize, (hi + 1) as usize);
+        }
+    } else {
+        let (lo, hi) = (lo.max(0), hi.min(cols - 1));
+        if lo <= hi {
+            runs[0] = (lo as usize, (hi + 1) as usize);
+        }
+    }
+    runs.into_iter().filter(|(a, b)| a < b)
+}
+
+/// The distance beyond which no unit gets a step: the kernel's support, and for the
+/// gaussian and the mexican hat where α·|h| falls below [`STEP_FLOOR`].
+fn reach(neighbourhood: &Neighbourhood, alpha: f64, sigma: f64) -> f64 {
+    let support = neighbourhood.support_radius(sigma);
+    let margin = (alpha.abs() / STEP_FLOOR).ln();
+    if margin <= 0.0 {
+        return 0.0;
+    }
+    let u = match neighbourhood.kernel() {
+        // α·e^(−u/2) < floor beyond u = 2·margin (u = d²/σ²).
+        Kernel::Gaussian => 2.0 * margin,
+        // |α(1 − u)e^(−u/2)| ≤ α(1 + u)e^(−u/2): its fixed point u = 2(margin + ln(1 + u)).
+        Kernel::MexicanHat => {
+            let mut u = 2.0 * margin;
+            for _ in 0..16 {
+                u = 2.0 * (margin + (1.0 + u).ln());
+            }
+            u
+        }
+        Kernel::Bubble | Kernel::Triangle => return support,
+    };
+    support.min(sigma * u.sqrt() * (1.0 + 1e-9))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grids() -> Vec<Grid> {
+        vec![
+            Grid::rectangular(7, 9).unwrap(),
+            Grid::rectangular(6, 5).unwrap().into_toroidal().unwrap(),
+            Grid::hexagonal(7, 6).unwrap(),
+            Grid::hexagonal(6, 7).unwrap().into_toroidal().unwrap(),
+            Grid::line(11).unwrap(),
+            Grid::rectangular(1, 1).unwrap(),
+        ]
+    }
+
+    /// Every step against α·h(d) straight from the kernel, for every kernel, with and
+    /// without a cut-off, on every kind of grid.
+    #[test]
+    fn steps_match_the_kernel_definition() {
+        for grid in grids() {
+            let mut steps = StepWeights::new(&grid);
+            for kernel in [
+                Kernel::Gaussian,
+                Kernel::MexicanHat,
+                Kernel::Bubble,
+                Kernel::Triangle,
+            ] {
+                for cutoff in [None, Some(1.5), Some(0.7)] {
+                    let mut h = Neighbourhood::new(kernel);
+                    if let Some(c) = cutoff {
+                        h = h.with_cutoff(c).unwrap();
+                    }
+                    for (alpha, sigma) in [(0.5, 1.3), (0.05, 0.4), (1.0, 4.0), (0.3, 1e-6)] {
+                        for winner in 0..grid.len() {
+                            steps.fill(&grid, &h, winner, alpha, sigma);
+                            let mut in_span = vec![false; grid.len()];
+                            for &(a, b) in &steps.spans {
+                                for (k, seen) in in_span.iter_mut().enumerate().take(b).skip(a) {
+                                    assert!(!*seen, "unit {k} in two spans");
+                                    *seen = true;
+                                }
+                            }
+                            for (k, &in_span) in in_span.iter().enumerate() {
+                                let d2 = grid.squared_distance(winner, k);
+                                let want = alpha * h.weight_sq(d2, sigma);
+                                let got = steps.steps[k] as f64;
+                                let what = format!("{grid:?} {kernel:?} {cutoff:?} σ {sigma} winner {winner} unit {k}");
+                                if want.abs() >= 2.0 * STEP_FLOOR {
+                                    assert!(in_span, "{what}: not visited");
+                                    assert!(
+                                        (got - want).abs() <= 1e-6 * want.abs(),
+                                        "{what}: {got} vs {want}"
+                                    );
+                                } else {
+                                    assert!(
+                                        got.abs() <= 2.0 * STEP_FLOOR,
+                                        "{what}: {got} vs {want}"
+                                    );
+                                }
+                            }
+                            steps.clear();
+                            assert!(steps.steps.iter().all(|&s| s == 0.0));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_cutoff_visits_fewer_units() {
+        let grid = Grid::rectangular(40, 40).unwrap();
+        let mut steps = StepWeights::new(&grid);
+        let count = |steps: &StepWeights| steps.spans.iter().map(|(a, b)| b - a).sum::<usize>();
+        let exact = Neighbourhood::new(Kernel::Gaussian);
+        steps.fill(&grid, &exact, 820, 0.5, 2.0);
+        let all = count(&steps);
+        steps.clear();
+        steps.fill(&grid, &exact.with_cutoff(3.0).unwrap(), 820, 0.5, 2.0);
+        let cut = count(&steps);
+        steps.clear();
+        // The disc of radius 3σ = 6: about π·36 units.
+        assert!(cut < 130 && cut > 100, "{cut}");
+        // Without a cut-off the steps stop where α·h < 2⁻⁶²: 9.2σ, about π·18.4² units.
+        assert!(all > 1000 && all < 1100, "{all}");
+    }
+
+    #[test]
+    fn axis_factors_follow_the_exponential() {
+        let mut out = vec![0.0; 60];
+        axis_factors(0.07, &mut out);
+        for (k, g) in out.iter().enumerate() {
+            let exponent = 0.07 * (k * k) as f64;
+            if exponent > MAX_EXPONENT {
+                assert_eq!(*g, 0.0, "{k}");
+            } else {
+                let want = (-exponent).exp();
+                assert!((g - want).abs() <= 1e-13 * want, "{k}: {g} vs {want}");
+            }
+        }
+        axis_factors(40.0, &mut out);
+        assert_eq!(out[0], 1.0);
+        assert!(out[1] > 0.0 && out[3] == 0.0);
+        assert!(out.iter().all(|g| *g == 0.0 || g.is_normal()));
+    }
+}
