@@ -10,19 +10,35 @@ its peak memory (VmHWM) is its own.
 
     python3 bench/compare.py            # creates bench/.venv on first use
     python3 bench/compare.py --quick    # a smaller problem, for a smoke test
+    python3 bench/compare.py --cases real --baseline RUNNER   # with an older somkit beside
 
-Cases:
-  mnist-shape  10,000 x 784 uniform random f32 (numpy seed 0), 50 x 50 map, gaussian:
-               one online epoch (MiniSom `train`, 10,000 iterations, asymptotic decay of
-               learning rate and sigma) and one batch epoch (MiniSom
+Cases (--cases synthetic,real,python; all by default):
+  synthetic    mnist-shape: 10,000 x 784 uniform random f32 (numpy seed 0), 50 x 50 map,
+               gaussian: one online epoch (MiniSom `train`, 10,000 iterations, asymptotic
+               decay of learning rate and sigma) and one batch epoch (MiniSom
                `train_batch_offline` with learning rate 1, i.e. Kohonen's batch map;
                somoclu's dense CPU kernel) plus a bare numpy f32 GEMM of the BMU shape.
-  colours16    the report's 16 colours on a 50 x 50 map, 100 online epochs (1,600
-               iterations), somkit with and without a cut-off of the gaussian at 3 sigma.
-  from Python  somkit's Python package (python/, installed into bench/.venv on each run):
+               colours16: the report's 16 colours on a 50 x 50 map, 100 online epochs,
+               sigma0 = 3, somkit with and without a cut-off of the gaussian at 3 sigma.
+  real         the bundled MNIST digits (data/mnist-10k, pixels / 255): online 20 x 20 for 3
+               epochs and 50 x 50 for 1 epoch (sigma0 = 5), batch 50 x 50 (1 epoch at
+               sigma = 25); the same digits thresholded at 0.5 (binary), online 20 x 20 for 3
+               epochs; 8 x 8 digits (the first 1,500, border cropped, 3 x 3 means: 64
+               features) on 12 x 12 for 30 epochs (sigma0 = 3); the 16 colours on 50 x 50 for
+               100 epochs at sigma0 = 12.5, exact and cut at 3 sigma; and TorchSOM's
+               benchmark workload, 16,000 x 300 uniform (numpy seed 0) on 25 x 15 for 100
+               epochs, online and batch (sigma0 = 5), beside TorchSOM's published figures.
+               MiniSom runs that workload for one epoch only (its published 100 epochs took
+               1,939 s), so somkit runs one epoch beside it too.
+  python       somkit's Python package (python/, installed into bench/.venv on each run):
                the native API with the Rust runner's settings (the bindings' overhead) and
-               `somkit.MiniSom` on the MiniSom worker's code (the drop-in's speed-up);
-               `--skip-python` leaves these rows out.
+               `somkit.MiniSom` on the MiniSom worker's code (the drop-in's speed-up).
+
+Online, every implementation presents the sequence MiniSom's `train(random_order=True)`
+presents, from the same initial codebook (random samples, numpy seed 1 or 0).
+`--baseline RUNNER` runs another build of `compare_runner` (an older somkit) right after
+each somkit row, on the same files, and prints both with their ratio; `bench/baseline.sh`
+builds commit 52ce4b8's runner and passes it here.
 """
 
 import argparse
@@ -231,111 +247,234 @@ def colours16():
     return np.array([[float(v) for v in r[1:4]] for r in rows[1:]], dtype=np.float32)
 
 
-def main():
+def mnist_digits():
+    """The bundled 10,000 MNIST digits, pixels divided by 255 (f32, 10,000 x 784)."""
+    import gzip
     import numpy as np
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--quick", action="store_true", help="a small problem (smoke test)")
-    p.add_argument("--skip-minisom-online", action="store_true",
-                   help="skip MiniSom's online epoch (about 2.5 minutes)")
-    p.add_argument("--skip-python", action="store_true",
-                   help="skip the rows of somkit from Python (python/, built on first use)")
-    args = p.parse_args()
+    path = os.path.join(ROOT, "data", "mnist-10k", "images-idx3-ubyte.gz")
+    raw = gzip.open(path).read()
+    return (np.frombuffer(raw, dtype=np.uint8, offset=16).reshape(-1, 784).astype(np.float32) / 255)
+
+
+def digits_8x8(mnist, n=1500):
+    """The first `n` digits as 8 x 8 images: the 2-pixel border cropped, 3 x 3 means."""
+    n = min(n, len(mnist))
+    x = mnist[:n].reshape(n, 28, 28)[:, 2:26, 2:26]
+    return x.reshape(n, 8, 3, 8, 3).mean(axis=(2, 4)).reshape(n, 64).astype("float32")
+
+
+class Bench:
+    """The files, runners and table of one run."""
+
+    def __init__(self, runner, baseline, tmp):
+        self.runner, self.baseline, self.tmp = runner, baseline, tmp
+        self.table = []
+        self.ratios = []
+        self.somkit_only = False
+
+    def save(self, name, array):
+        path = os.path.join(self.tmp, name)
+        array.astype("float32").tofile(path)
+        return path
+
+    def case(self, name, data, rows, cols, epochs, sigma0, lr0=0.5, init_seed=1):
+        """A case's spec: data and a random-samples initial codebook written to files."""
+        import numpy as np
+        rng = np.random.default_rng(init_seed)
+        k = rows * cols
+        init = data[rng.choice(len(data), k, replace=k > len(data))].copy()
+        return {"case": name, "data": self.save(f"{name}.f32", data),
+                "init": self.save(f"{name}-init.f32", init), "n": len(data),
+                "dim": data.shape[1], "rows": rows, "cols": cols, "epochs": epochs,
+                "sigma0": sigma0, "lr0": lr0, "values": data}
+
+    def record(self, spec, name, res, codebook_path):
+        import numpy as np
+        qe = te = float("nan")
+        if codebook_path:
+            cb = np.fromfile(codebook_path, dtype=np.float32).reshape(spec["rows"] * spec["cols"], -1)
+            qe, te = quality(spec["values"], cb, spec["rows"], spec["cols"])
+        self.table.append((spec["case"], name, res["seconds"], res.get("peak_rss_kib", 0) / 1024, qe, te))
+        print(f"  {spec['case']:<14} {name:<44} {res['seconds']:9.3f} s", file=sys.stderr, flush=True)
+
+    def published(self, case, name, seconds):
+        self.table.append((case, name, seconds, float("nan"), float("nan"), float("nan")))
+
+    def somkit(self, spec, mode, name, cutoff=None):
+        """somkit's Rust runner, then the baseline runner (if any) on the same files."""
+        tag = name.replace(" ", "-").replace(",", "").replace("σ", "s")
+        extra = {} if cutoff is None else {"cutoff": cutoff}
+        out = os.path.join(self.tmp, f"{spec['case']}-{tag}.f32")
+        self.record(spec, name, run_somkit({**spec, "mode": mode, "out": out, **extra}, self.runner), out)
+        if self.baseline:
+            out_b = out + ".baseline"
+            self.record(spec, name + " @52ce4b8", run_somkit({**spec, "mode": mode, "out": out_b, **extra}, self.baseline), out_b)
+            self.ratios.append(((spec["case"], name), (spec["case"], name + " @52ce4b8")))
+
+    def worker(self, spec, kind, name, env=None):
+        if self.somkit_only:
+            return
+        out = os.path.join(self.tmp, f"{spec['case']}-{kind}.f32")
+        worker_spec = {k: v for k, v in spec.items() if k != "values"}
+        self.record(spec, name, run_worker({**worker_spec, "kind": kind, "out": out}, env), out)
+
+    def ratio(self, fast, slow):
+        self.ratios.append(((fast[0], fast[1]), (slow[0], slow[1])))
+
+
+def synthetic_cases(b, args):
+    import numpy as np
     n, dim, side = (1000, 784, 20) if args.quick else (10_000, 784, 50)
-    runner = build_runner()
-    tmp = tempfile.mkdtemp(prefix="somkit-compare-")
     rng = np.random.default_rng(0)
     data = rng.random((n, dim), dtype=np.float32)
     init = data[rng.choice(n, side * side, replace=side * side > n)].copy()
-    data.tofile(os.path.join(tmp, "data.f32"))
-    init.tofile(os.path.join(tmp, "init.f32"))
-    base = {"data": os.path.join(tmp, "data.f32"), "init": os.path.join(tmp, "init.f32"),
+    base = {"case": "mnist-shape", "data": b.save("data.f32", data), "init": b.save("init.f32", init),
             "n": n, "dim": dim, "rows": side, "cols": side, "epochs": 1,
-            "sigma0": 5.0, "lr0": 0.5}
-    table = []
-
-    def record(case, name, res, codebook_path, cb_data, map_side=side):
-        qe = te = float("nan")
-        if codebook_path:
-            cb = np.fromfile(codebook_path, dtype=np.float32).reshape(map_side * map_side, -1)
-            qe, te = quality(cb_data, cb, map_side, map_side)
-        table.append((case, name, res["seconds"], res["peak_rss_kib"] / 1024, qe, te))
-        print(f"  {case:<12} {name:<34} {res['seconds']:9.3f} s", file=sys.stderr, flush=True)
-
-    gemm = run_worker({**base, "kind": "numpy-gemm"})
-    record("mnist-shape", "numpy f32 GEMM (BMU shape)", gemm, None, data)
-    # Online, one epoch.
-    out = os.path.join(tmp, "somkit-online.f32")
-    record("mnist-shape", "somkit online", run_somkit({**base, "mode": "online", "out": out}, runner), out, data)
+            "sigma0": 5.0, "lr0": 0.5, "values": data}
+    gemm = {"seconds": float("nan")} if b.somkit_only else run_worker({**{k: v for k, v in base.items() if k != "values"}, "kind": "numpy-gemm"})
+    b.record(base, "numpy f32 GEMM (BMU shape)", gemm, None)
+    b.somkit(base, "online", "somkit online")
     if not args.skip_minisom_online:
-        out = os.path.join(tmp, "minisom-online.f32")
-        record("mnist-shape", "MiniSom train (online)", run_worker({**base, "kind": "minisom-online", "out": out}), out, data)
-    # Batch, one epoch at sigma0 = 25 (half the map).
+        b.worker(base, "minisom-online", "MiniSom train (online)")
     batch = {**base, "sigma0": side / 2}
-    out = os.path.join(tmp, "somkit-batch.f32")
-    record("mnist-shape", "somkit batch", run_somkit({**batch, "mode": "batch", "out": out}, runner), out, data)
+    b.somkit(batch, "batch", "somkit batch")
     for threads in (2, 1):
-        out = os.path.join(tmp, f"somoclu-{threads}.f32")
         env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
-        record("mnist-shape", f"somoclu batch ({threads} thread{'s' if threads > 1 else ''})",
-               run_worker({**batch, "kind": "somoclu-batch", "out": out}, env), out, data)
-    out = os.path.join(tmp, "minisom-batch.f32")
-    record("mnist-shape", "MiniSom train_batch_offline", run_worker({**batch, "kind": "minisom-batch", "out": out}), out, data)
-
-    # somkit from Python: the native API (same settings as the Rust runner: the overhead of
-    # the bindings) and the MiniSom drop-in on the MiniSom worker's code.
-    if not args.skip_python:
+        b.worker(batch, "somoclu-batch", f"somoclu batch ({threads} thread{'s' if threads > 1 else ''})", env)
+    b.worker(batch, "minisom-batch", "MiniSom train_batch_offline")
+    if "python" in args.cases:
         install_somkit_python()
         for kind, name, spec in (
                 ("somkit-python-online", "somkit from Python, online", base),
                 ("somkit-python-batch", "somkit from Python, batch", batch),
                 ("somkit-minisom-online", "somkit.MiniSom train (online)", base),
                 ("somkit-minisom-batch", "somkit.MiniSom train_batch_offline", batch)):
-            out = os.path.join(tmp, f"{kind}.f32")
-            record("mnist-shape", name, run_worker({**spec, "kind": kind, "out": out}), out, data)
-
-    # The report's 16 colours, 100 online epochs on 50 x 50.
+            b.worker(spec, kind, name)
+        b.ratio(("mnist-shape", "somkit online"), ("mnist-shape", "somkit from Python, online"))
+        b.ratio(("mnist-shape", "somkit batch"), ("mnist-shape", "somkit from Python, batch"))
+        b.ratio(("mnist-shape", "somkit.MiniSom train (online)"), ("mnist-shape", "MiniSom train (online)"))
+        b.ratio(("mnist-shape", "somkit.MiniSom train_batch_offline"), ("mnist-shape", "MiniSom train_batch_offline"))
+    b.ratio(("mnist-shape", "numpy f32 GEMM (BMU shape)"), ("mnist-shape", "somkit batch"))
+    b.ratio(("mnist-shape", "somkit online"), ("mnist-shape", "MiniSom train (online)"))
+    b.ratio(("mnist-shape", "somkit batch"), ("mnist-shape", "somoclu batch (2 threads)"))
+    b.ratio(("mnist-shape", "somkit batch"), ("mnist-shape", "MiniSom train_batch_offline"))
+    # The report's 16 colours, 100 online epochs on 50 x 50 from a near-grey start.
     colours = colours16()
-    cpath = os.path.join(tmp, "colours.f32")
-    colours.tofile(cpath)
-    cside = 50
-    cinit = np.full((cside * cside, 3), 0.5, dtype=np.float32)
+    cinit = np.full((2500, 3), 0.5, dtype=np.float32)
     cinit += rng.random(cinit.shape, dtype=np.float32) * 0.01
-    cinit_path = os.path.join(tmp, "colours-init.f32")
-    cinit.tofile(cinit_path)
-    small = {**base, "data": cpath, "init": cinit_path, "n": len(colours), "dim": 3,
-             "rows": cside, "cols": cside, "epochs": 100, "sigma0": 3.0, "lr0": 0.5}
-    out = os.path.join(tmp, "somkit-colours.f32")
-    record("colours16", "somkit online (100 epochs)", run_somkit({**small, "mode": "online", "out": out}, runner), out, colours, cside)
-    out = os.path.join(tmp, "somkit-colours-cut.f32")
-    record("colours16", "somkit online, cut-off 3σ (100 epochs)", run_somkit({**small, "mode": "online", "out": out, "cutoff": 3.0}, runner), out, colours, cside)
-    out = os.path.join(tmp, "minisom-colours.f32")
-    record("colours16", "MiniSom train (100 epochs)", run_worker({**small, "kind": "minisom-online", "out": out}), out, colours, cside)
-    out = os.path.join(tmp, "somoclu-colours.f32")
-    record("colours16", "somoclu batch (100 epochs)", run_worker({**small, "kind": "somoclu-batch", "out": out}), out, colours, cside)
+    small = {"case": "colours16", "data": b.save("colours.f32", colours),
+             "init": b.save("colours-init.f32", cinit), "n": len(colours), "dim": 3,
+             "rows": 50, "cols": 50, "epochs": 100, "sigma0": 3.0, "lr0": 0.5, "values": colours}
+    b.somkit(small, "online", "somkit online (100 epochs)")
+    b.somkit(small, "online", "somkit online, cut-off 3σ (100 epochs)", cutoff=3.0)
+    b.worker(small, "minisom-online", "MiniSom train (100 epochs)")
+    b.worker(small, "somoclu-batch", "somoclu batch (100 epochs)")
+    b.ratio(("colours16", "somkit online (100 epochs)"), ("colours16", "MiniSom train (100 epochs)"))
+    b.ratio(("colours16", "somkit online, cut-off 3σ (100 epochs)"), ("colours16", "MiniSom train (100 epochs)"))
+    b.ratio(("colours16", "somkit online (100 epochs)"), ("colours16", "somoclu batch (100 epochs)"))
 
-    print(f"\nMachine: {os.cpu_count()} cores; data {n} x {dim}, map {side} x {side}\n")
+
+def online_pair(b, spec, label):
+    """somkit and MiniSom's `train`, same start, same sequence."""
+    b.somkit(spec, "online", f"somkit online {label}")
+    b.worker(spec, "minisom-online", f"MiniSom train {label}")
+    b.ratio((spec["case"], f"somkit online {label}"), (spec["case"], f"MiniSom train {label}"))
+
+
+def real_cases(b, args):
+    import numpy as np
+    mnist = mnist_digits()
+    if args.quick:
+        mnist = mnist[:1000]
+    online_pair(b, b.case("mnist-20x20", mnist, 20, 20, 3, 5.0), "(3 epochs)")
+    online_pair(b, b.case("mnist-50x50", mnist, 50, 50, 1, 5.0), "(1 epoch)")
+    batch = b.case("mnist-batch", mnist, 50, 50, 1, 25.0)
+    b.somkit(batch, "batch", "somkit batch (1 epoch, σ 25)")
+    b.worker(batch, "minisom-batch", "MiniSom train_batch_offline (1 epoch)")
+    b.ratio(("mnist-batch", "somkit batch (1 epoch, σ 25)"), ("mnist-batch", "MiniSom train_batch_offline (1 epoch)"))
+    binary = (mnist > 0.5).astype(np.float32)
+    online_pair(b, b.case("mnist-binary", binary, 20, 20, 3, 5.0), "(3 epochs)")
+    digits = digits_8x8(mnist)
+    online_pair(b, b.case("digits-8x8", digits, 12, 12, 30, 3.0), "(30 epochs)")
+    colours = b.case("colours-12.5", colours16(), 50, 50, 100, 12.5)
+    b.somkit(colours, "online", "somkit online (100 epochs)")
+    b.somkit(colours, "online", "somkit online, cut-off 3σ (100 epochs)", cutoff=3.0)
+    b.worker(colours, "minisom-online", "MiniSom train (100 epochs)")
+    for name in ("somkit online (100 epochs)", "somkit online, cut-off 3σ (100 epochs)"):
+        b.ratio(("colours-12.5", name), ("colours-12.5", "MiniSom train (100 epochs)"))
+    torchsom_cases(b, args)
+
+
+def torchsom_cases(b, args):
+    """TorchSOM's benchmark workload: 16,000 x 300 uniform samples on a 25 x 15 map."""
+    import numpy as np
+    n = 1600 if args.quick else 16_000
+    data = np.random.default_rng(0).random((n, 300), dtype=np.float32)
+    epochs = 100
+    full = b.case("torchsom", data, 25, 15, epochs, 5.0, init_seed=0)
+    one = {**full, "epochs": 1}
+    b.somkit(full, "online", f"somkit online ({epochs} epochs)")
+    b.somkit(full, "batch", f"somkit batch ({epochs} epochs)")
+    online_pair(b, {**one, "case": "torchsom-1"}, "(1 epoch)")
+    b.somkit({**one, "case": "torchsom-1"}, "batch", "somkit batch (1 epoch)")
+    b.worker({**one, "case": "torchsom-1"}, "minisom-batch", "MiniSom train_batch_offline (1 epoch)")
+    b.ratio(("torchsom-1", "somkit batch (1 epoch)"), ("torchsom-1", "MiniSom train_batch_offline (1 epoch)"))
+    for name, seconds in (("TorchSOM, T4 GPU (published)", 11.6),
+                          ("TorchSOM, 8-core Xeon (published)", 30.4),
+                          ("MiniSom (published)", 1939.0)):
+        b.published("torchsom", f"{name}, {epochs} epochs", seconds)
+        b.ratio(("torchsom", f"somkit online ({epochs} epochs)"), ("torchsom", f"{name}, {epochs} epochs"))
+        b.ratio(("torchsom", f"somkit batch ({epochs} epochs)"), ("torchsom", f"{name}, {epochs} epochs"))
+
+
+def print_table(b):
     print("| case | implementation | seconds | peak memory (MiB) | QE | TE |")
     print("|---|---|---:|---:|---:|---:|")
-    for case, name, s, mem, qe, te in table:
+    for case, name, s, mem, qe, te in b.table:
+        mem_s = "" if mem != mem else f"{mem:.0f}"
         qe_s = "" if qe != qe else f"{qe:.4f}"
         te_s = "" if te != te else f"{te:.4f}"
-        print(f"| {case} | {name} | {s:.3f} | {mem:.0f} | {qe_s} | {te_s} |")
-    by = {(c, nm): s for c, nm, s, *_ in table}
-    def ratio(a, b):
-        if a in by and b in by:
-            print(f"{b[1]} / {a[1]}: {by[b] / by[a]:.1f}x")
+        print(f"| {case} | {name} | {s:.3f} | {mem_s} | {qe_s} | {te_s} |")
+    by = {(c, nm): (s, qe, te) for c, nm, s, _, qe, te in b.table}
     print()
-    ratio(("mnist-shape", "numpy f32 GEMM (BMU shape)"), ("mnist-shape", "somkit batch"))
-    ratio(("mnist-shape", "somkit online"), ("mnist-shape", "MiniSom train (online)"))
-    ratio(("mnist-shape", "somkit batch"), ("mnist-shape", "somoclu batch (2 threads)"))
-    ratio(("mnist-shape", "somkit batch"), ("mnist-shape", "MiniSom train_batch_offline"))
-    ratio(("colours16", "somkit online (100 epochs)"), ("colours16", "MiniSom train (100 epochs)"))
-    ratio(("colours16", "somkit online, cut-off 3σ (100 epochs)"), ("colours16", "MiniSom train (100 epochs)"))
-    ratio(("colours16", "somkit online (100 epochs)"), ("colours16", "somoclu batch (100 epochs)"))
-    ratio(("mnist-shape", "somkit online"), ("mnist-shape", "somkit from Python, online"))
-    ratio(("mnist-shape", "somkit batch"), ("mnist-shape", "somkit from Python, batch"))
-    ratio(("mnist-shape", "somkit.MiniSom train (online)"), ("mnist-shape", "MiniSom train (online)"))
-    ratio(("mnist-shape", "somkit.MiniSom train_batch_offline"), ("mnist-shape", "MiniSom train_batch_offline"))
+    for fast, slow in b.ratios:
+        if fast in by and slow in by:
+            note = ""
+            (_, qa, ta), (_, qb, tb) = by[fast], by[slow]
+            if qa == qa and qb == qb:
+                note = f"   (QE {qa:.4f} vs {qb:.4f}, TE {ta:.4f} vs {tb:.4f})"
+            print(f"{fast[0]}: {slow[1]} / {fast[1]}: {by[slow][0] / by[fast][0]:.2f}x{note}")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--quick", action="store_true", help="smaller problems (a smoke test)")
+    p.add_argument("--cases", default="synthetic,real,python",
+                   help="comma-separated groups: synthetic, real, python (default: all)")
+    p.add_argument("--skip-minisom-online", action="store_true",
+                   help="skip MiniSom's online epoch of the synthetic case (about 2.5 minutes)")
+    p.add_argument("--skip-python", action="store_true", help="the same as leaving out 'python'")
+    p.add_argument("--somkit-only", action="store_true",
+                   help="only the somkit rows (and the baseline's), for quick comparisons")
+    p.add_argument("--baseline", metavar="RUNNER",
+                   help="another compare_runner binary to run after every somkit row")
+    args = p.parse_args()
+    args.cases = {c.strip() for c in args.cases.split(",") if c.strip()}
+    if args.skip_python:
+        args.cases.discard("python")
+    runner = build_runner()
+    b = Bench(runner, args.baseline, tempfile.mkdtemp(prefix="somkit-compare-"))
+    b.somkit_only = args.somkit_only
+    started = time.perf_counter()
+    if args.cases & {"synthetic", "python"}:
+        synthetic_cases(b, args)
+    if "real" in args.cases:
+        real_cases(b, args)
+    with open("/proc/loadavg") as f:
+        load = " ".join(f.read().split()[:3])
+    print(f"\nMachine: {os.cpu_count()} cores; load average at the end {load}; "
+          f"{time.perf_counter() - started:.0f} s in all\n")
+    print_table(b)
 
 
 if __name__ == "__main__":

@@ -186,6 +186,13 @@ mod generic {
         best
     }
 
+    #[inline(always)]
+    pub(super) fn add_scaled(acc: &mut [f64], x: &[f32], h: f64) {
+        for (a, xi) in acc.iter_mut().zip(x) {
+            *a += h * *xi as f64;
+        }
+    }
+
     /// The first index of the smallest of `scores` (all non-negative), and that score.
     #[inline(always)]
     pub(super) fn first_minimum(scores: &[f32]) -> (usize, f32) {
@@ -234,6 +241,11 @@ macro_rules! compiled_for {
                 first_index: usize,
             ) -> (usize, f32) {
                 generic::scan_small::<P>(x, rows, first_index)
+            }
+
+            #[target_feature(enable = $features)]
+            pub(super) unsafe fn add_scaled(acc: &mut [f64], x: &[f32], h: f64) {
+                generic::add_scaled(acc, x, h)
             }
 
             #[target_feature(enable = $features)]
@@ -649,6 +661,12 @@ pub(crate) fn pull_units(w: &mut [f32], steps: &[f32], x: &[f32]) {
         8 => by_isa!(pull_units::<8>(w, steps, x)),
         d => unreachable!("dimension {d} is not small"),
     }
+}
+
+/// acc ← acc + h·x in f64 (no fused multiply-add: the same bits everywhere).
+pub(crate) fn add_scaled(acc: &mut [f64], x: &[f32], h: f64) {
+    debug_assert_eq!(acc.len(), x.len());
+    by_isa!(add_scaled(acc, x, h))
 }
 
 /// w ← w + s·(x − w) on the components where x is not NaN, flushed.

@@ -178,13 +178,6 @@ fn set_mean(w: &mut [f32], num: &[f64], den: &[f64]) {
     }
 }
 
-/// acc ← acc + h·x, in f64.
-fn add_scaled(acc: &mut [f64], x: &[f32], h: f64) {
-    for (a, xi) in acc.iter_mut().zip(x) {
-        *a += h * *xi as f64;
-    }
-}
-
 fn smooth_gather(som: &mut Som, sums: &UnitSums, table: &WeightTable, radius: f64) {
     let dim = som.dim();
     let grid = *som.grid();
@@ -209,8 +202,8 @@ fn smooth_gather(som: &mut Som, sums: &UnitSums, table: &WeightTable, radius: f6
                 if h == 0.0 {
                     return;
                 }
-                add_scaled(&mut num, &sums.sums[r * dim..(r + 1) * dim], h);
-                add_scaled(&mut den, &sums.counts[r * cc..(r + 1) * cc], h);
+                kernels::add_scaled(&mut num, &sums.sums[r * dim..(r + 1) * dim], h);
+                kernels::add_scaled(&mut den, &sums.counts[r * cc..(r + 1) * cc], h);
             });
             set_mean(w, &num, &den);
         });
@@ -253,9 +246,11 @@ fn smooth_dense(som: &mut Som, sums: &UnitSums, table: &WeightTable) {
         });
 }
 
-/// The separable gaussian: H·B = (G_rows ⊗ G_cols)·B, first along columns within each
-/// grid row (into T, f64), then along rows, a block of grid rows per task, each block's
-/// means written straight into the codebook.
+/// The separable gaussian: H·B = (G_rows ⊗ G_cols)·B. B = [S | n] for every unit is laid
+/// out by grid column, so that the product along rows is one product per column strip,
+/// done in place; the product along columns then reads one grid row at a time (a strided
+/// view) and writes that row's means straight into the codebook. Each operand is packed
+/// once, and the memory is the f32 sums plus one f64 copy.
 fn smooth_separable(som: &mut Som, sums: &UnitSums, sigma: f64) {
     let dim = som.dim();
     let grid = *som.grid();
@@ -276,58 +271,56 @@ fn smooth_separable(som: &mut Som, sums: &UnitSums, sigma: f64) {
         g
     };
     let (g_rows, g_cols) = (axis(rows), axis(cols));
-    // Where each unit's sums are in `sums`, if it won anything.
-    let mut slot = vec![usize::MAX; grid.len()];
-    for (r, &j) in sums.won.iter().enumerate() {
-        slot[j] = r;
-    }
-    // Along columns: T[r] = G_cols · B[r], B[r] = [S | n] of grid row r (zero for units
-    // that won nothing), each a (cols × width) block.
-    let row_len = cols * width;
-    let mut t = vec![0f64; grid.len() * width];
-    t.par_chunks_mut(row_len).enumerate().for_each(|(r, t_r)| {
-        let mut b_r = vec![0f64; row_len];
-        for c in 0..cols {
-            let at = slot[r * cols + c];
-            if at == usize::MAX {
-                continue;
-            }
-            let row = &mut b_r[c * width..(c + 1) * width];
-            let values = sums.sums[at * dim..(at + 1) * dim].iter();
-            let counts = sums.counts[at * cc..(at + 1) * cc].iter();
-            for (v, x) in row.iter_mut().zip(values.chain(counts)) {
-                *v = *x as f64;
-            }
+    // B by grid column: unit (r, c) at (c·rows + r)·width; zero for units that won nothing.
+    let strip = rows * width;
+    let mut b = vec![0f64; grid.len() * width];
+    for (at, &j) in sums.won.iter().enumerate() {
+        let (r, c) = grid.coords(j);
+        let row = &mut b[(c * rows + r) * width..(c * rows + r + 1) * width];
+        let values = sums.sums[at * dim..(at + 1) * dim].iter();
+        let counts = sums.counts[at * cc..(at + 1) * cc].iter();
+        for (v, x) in row.iter_mut().zip(values.chain(counts)) {
+            *v = *x as f64;
         }
-        matmul::a_b(cols, width, cols, &g_cols, cols, &b_r, width, t_r, width);
-    });
-    // Along rows: out = G_rows · T, with T seen as rows × (cols·width).
-    som.codebook_mut()
-        .par_chunks_mut(cols * dim * SEPARABLE_ROW_BLOCK)
-        .enumerate()
-        .for_each(|(block, codebook)| {
-            let first = block * SEPARABLE_ROW_BLOCK;
-            let m = codebook.len() / (cols * dim);
-            let mut out = vec![0f64; m * row_len];
+    }
+    // Along rows, in place: B[·, c] ← G_rows · B[·, c].
+    b.par_chunks_mut(strip)
+        .for_each_init(Vec::new, |product, column| {
+            // The product writes every element: no need to clear old values.
+            product.resize(strip, 0.0);
             matmul::a_b(
-                m,
-                row_len,
-                rows,
-                &g_rows[first * rows..],
-                rows,
-                &t,
-                row_len,
-                &mut out,
-                row_len,
+                rows, width, rows, &g_rows, rows, column, width, product, width,
             );
-            for (w, row) in codebook.chunks_exact_mut(dim).zip(out.chunks_exact(width)) {
-                set_mean(w, &row[..dim], &row[dim..]);
+            column.copy_from_slice(product);
+        });
+    // Along columns: row r of the result is G_cols · B[r, ·], whose row c is at
+    // (c·rows + r)·width.
+    let b = &b;
+    som.codebook_mut()
+        .par_chunks_mut(cols * dim)
+        .enumerate()
+        .for_each_init(Vec::new, |product, (r, codebook_row)| {
+            product.resize(cols * width, 0.0);
+            let b_r = &b[r * width..];
+            matmul::a_b(
+                cols,
+                width,
+                cols,
+                &g_cols,
+                cols,
+                b_r,
+                rows * width,
+                product,
+                width,
+            );
+            for (w, unit) in codebook_row
+                .chunks_exact_mut(dim)
+                .zip(product.chunks_exact(width))
+            {
+                set_mean(w, &unit[..dim], &unit[dim..]);
             }
         });
 }
-
-/// Grid rows per task in the second separable product.
-const SEPARABLE_ROW_BLOCK: usize = 4;
 
 #[cfg(test)]
 pub(crate) fn smooth_with(

@@ -3,20 +3,22 @@
 //! The gaussian factorises along the grid's axes, exp(−d²/2σ²) = g(Δrow)·g(Δcol), on every
 //! grid of the library: hexagonal rows only shift the column offsets by a half, and a torus
 //! takes each offset the shorter way round on its own axis. A step therefore needs one
-//! factor per row and one per column (two per column on hexagonal grids, for rows of the
-//! winner's parity and the others), computed by the recurrence
-//! g(k + 1) = g(k)·e^(−c(2k + 1)) without a single `exp` per factor, and then one product
-//! per unit: O(rows + cols) work besides the units themselves. The mexican hat is the same
-//! product times 1 − d²/σ²; the bubble and the triangle need no exponential at all.
+//! exponential per row and one per column (two per column on hexagonal grids, for rows of
+//! the winner's parity and the others), then one product per unit: O(rows + cols)
+//! exponentials instead of one per unit. The mexican hat is the same product times
+//! 1 − d²/σ²; the bubble and the triangle need no exponential at all.
 //!
-//! A unit whose step would be below [`STEP_FLOOR`] in magnitude is left alone. That bounds
-//! the support of the gaussian and the mexican hat even without a cut-off, so the units
-//! visited are those of a disc, found row by row as one or two runs of consecutive units
-//! (the spans), and a cut-off only makes the disc smaller.
+//! Steps are rounded as they always were: g in f32, h = g(Δrow)·g(Δcol) and s = α·h in f32
+//! (other kernels: h in f64, then s = α·h in f32). A factor below 2⁻⁶³ counts as 0, so that
+//! h is 0 or normal, and a unit whose step would be below [`STEP_FLOOR`] is left alone,
+//! decided before the product so that no step is ever subnormal. That also bounds the
+//! support of the gaussian and the mexican hat without a cut-off, so the units visited are
+//! those of a disc, found row by row as one or two runs of consecutive units (the spans); a
+//! cut-off only makes the disc smaller.
 
 use crate::grid::{Grid, Topology, Window};
-use crate::kernels::STEP_FLOOR;
-use crate::neighbourhood::{gaussian, Kernel, Neighbourhood, MAX_EXPONENT};
+use crate::kernels::{STEP_FLOOR, WEIGHT_FLOOR};
+use crate::neighbourhood::{gaussian, Kernel, Neighbourhood};
 
 /// The steps of one update and the runs of units they live in.
 #[derive(Debug, Clone)]
@@ -25,14 +27,14 @@ pub(super) struct StepWeights {
     pub steps: Vec<f32>,
     /// Runs `first..end` of consecutive units that may have a step.
     pub spans: Vec<(usize, usize)>,
-    /// α·g(Δrow) by row offset.
-    row_factor: Vec<f64>,
+    /// g(Δrow) by row offset.
+    row_factor: Vec<f32>,
     /// g(Δcol) by column, for rows of the winner's parity (0) and the others (1).
-    col_factor: [Vec<f64>; 2],
+    col_factor: [Vec<f32>; 2],
     /// Δcol² by column, likewise.
     col_sq: [Vec<f64>; 2],
-    /// g by doubled column offset (scratch for the recurrence).
-    by_offset: Vec<f64>,
+    /// g by doubled column offset.
+    by_offset: Vec<f32>,
 }
 
 impl StepWeights {
@@ -64,18 +66,24 @@ impl StepWeights {
         let separable = matches!(kernel, Kernel::Gaussian | Kernel::MexicanHat);
         let (rc, cc) = grid.coords(winner);
         self.columns(grid, rc, cc, sigma, separable);
+        let row_reach = (reach / grid.row_height_sq().sqrt())
+            .floor()
+            .min(grid.rows() as f64);
         if separable {
+            let rows = (row_reach as usize + 1).min(self.row_factor.len());
             axis_factors(
-                grid.row_height_sq() / (2.0 * sigma * sigma),
-                &mut self.row_factor,
+                grid.row_height_sq(),
+                1.0,
+                sigma,
+                &mut self.row_factor[..rows],
             );
-            self.row_factor.iter_mut().for_each(|g| *g *= alpha);
         }
         let shape = Shape {
             kernel,
-            alpha,
-            s2: sigma * sigma,
+            alpha: alpha as f32,
+            threshold: STEP_FLOOR / alpha,
             sigma,
+            s2: sigma * sigma,
             cut2: neighbourhood.cutoff().map(|c| {
                 let r = c * sigma;
                 r * r
@@ -83,9 +91,6 @@ impl StepWeights {
         };
         // The same slack as `Grid::for_each_within`: the exact edge is the kernel's.
         let r2 = reach * reach * (1.0 + 1e-12) + 1e-12;
-        let row_reach = (reach / grid.row_height_sq().sqrt())
-            .floor()
-            .min(grid.rows() as f64);
         let rows = Window::new(rc, row_reach as usize, grid.rows(), grid.is_toroidal());
         for r in rows.iter() {
             let dr = grid.row_offset(rc, r);
@@ -124,7 +129,8 @@ impl StepWeights {
             1
         };
         if separable {
-            axis_factors(1.0 / (8.0 * sigma * sigma), &mut self.by_offset);
+            // Doubled offsets k: (k/2)².
+            axis_factors(1.0, 0.5, sigma, &mut self.by_offset);
         }
         for class in 0..classes {
             // A row of this class: the winner's own, or one next to it.
@@ -148,7 +154,10 @@ impl StepWeights {
 /// What a unit's step depends on besides its distance.
 struct Shape {
     kernel: Kernel,
-    alpha: f64,
+    /// α, rounded to f32 as the steps are.
+    alpha: f32,
+    /// |h| below this gives a step below [`STEP_FLOOR`]: STEP_FLOOR / α.
+    threshold: f64,
     sigma: f64,
     s2: f64,
     cut2: Option<f64>,
@@ -157,8 +166,8 @@ struct Shape {
 /// One run of a row: the row's part of d² and factor, the columns' parts.
 struct Row<'a> {
     row_sq: f64,
-    factor: f64,
-    col_factor: &'a [f64],
+    factor: f32,
+    col_factor: &'a [f32],
     col_sq: &'a [f64],
 }
 
@@ -166,66 +175,63 @@ impl Row<'_> {
     /// Writes the steps of the run's units (loops without branches, one per kernel).
     fn steps(&self, shape: &Shape, out: &mut [f32]) {
         let cut2 = shape.cut2.unwrap_or(f64::INFINITY);
-        let inside = |d2: f64| if d2 > cut2 { 0.0 } else { 1.0 };
-        let (a, rs) = (self.factor, self.row_sq);
-        let cols = self.col_factor.iter().zip(self.col_sq);
+        let rs = self.row_sq;
+        let step = |h: f64| {
+            if h.abs() < shape.threshold {
+                0.0
+            } else {
+                shape.alpha * h as f32
+            }
+        };
+        let columns = self.col_factor.iter().zip(self.col_sq);
         match shape.kernel {
             Kernel::Gaussian => {
-                for (o, (g, q)) in out.iter_mut().zip(cols) {
-                    *o = floored(a * g * inside(rs + q));
+                for (o, (g, q)) in out.iter_mut().zip(columns) {
+                    // Both factors are 0 or at least 2⁻⁶³: the product is 0 or normal.
+                    let h = if rs + q > cut2 { 0.0 } else { self.factor * g };
+                    *o = if (h as f64) < shape.threshold {
+                        0.0
+                    } else {
+                        shape.alpha * h
+                    };
                 }
             }
             Kernel::MexicanHat => {
-                for (o, (g, q)) in out.iter_mut().zip(cols) {
+                let a = self.factor as f64;
+                for (o, (g, q)) in out.iter_mut().zip(columns) {
                     let d2 = rs + q;
-                    *o = floored(a * g * (1.0 - d2 / shape.s2) * inside(d2));
+                    let bump = (1.0 - d2 / shape.s2) * (a * *g as f64);
+                    *o = step(if d2 > cut2 { 0.0 } else { bump });
                 }
             }
             Kernel::Bubble => {
                 for (o, q) in out.iter_mut().zip(self.col_sq) {
                     let d2 = rs + q;
-                    let h = if d2 <= shape.s2 { 1.0 } else { 0.0 };
-                    *o = floored(shape.alpha * h * inside(d2));
+                    *o = step(if d2 <= shape.s2 && d2 <= cut2 {
+                        1.0
+                    } else {
+                        0.0
+                    });
                 }
             }
             Kernel::Triangle => {
                 for (o, q) in out.iter_mut().zip(self.col_sq) {
                     let d2 = rs + q;
-                    let h = (1.0 - d2.sqrt() / shape.sigma).max(0.0);
-                    *o = floored(shape.alpha * h * inside(d2));
+                    let ramp = (1.0 - d2.sqrt() / shape.sigma).max(0.0);
+                    *o = step(if d2 > cut2 { 0.0 } else { ramp });
                 }
             }
         }
     }
 }
 
-/// A step as f32, or 0 below [`STEP_FLOOR`].
-#[inline(always)]
-fn floored(step: f64) -> f32 {
-    if step.abs() < STEP_FLOOR {
-        0.0
-    } else {
-        step as f32
-    }
-}
-
-/// `out[k]` = e^(−c·k²), by g(k + 1) = g(k)·e^(−c(2k + 1)); 0 once it drops below 2⁻³⁰⁰
-/// (see [`MAX_EXPONENT`]), so every factor and every product of two is a normal number.
-fn axis_factors(c: f64, out: &mut [f64]) {
-    out.fill(0.0);
-    let Some(first) = out.first_mut() else {
-        return;
-    };
-    *first = 1.0;
-    let (mut g, mut ratio, step) = (1.0f64, gaussian(c), gaussian(2.0 * c));
-    let floor = (-MAX_EXPONENT).exp();
-    for slot in out.iter_mut().skip(1) {
-        g *= ratio;
-        if g < floor || ratio < floor {
-            break;
-        }
-        *slot = g;
-        ratio *= step;
+/// `out[k]` = exp(−(k·unit)²·scale / (2σ²)) as f32, as the separable gaussian always
+/// computed it; 0 where below 2⁻⁶³, so that a product of two is 0 or normal.
+fn axis_factors(scale: f64, unit: f64, sigma: f64, out: &mut [f32]) {
+    for (k, slot) in out.iter_mut().enumerate() {
+        let d = k as f64 * unit;
+        let g = gaussian(d * d * scale / (2.0 * sigma * sigma)) as f32;
+        *slot = if g < WEIGHT_FLOOR { 0.0 } else { g };
     }
 }
 
@@ -377,21 +383,18 @@ mod tests {
     }
 
     #[test]
-    fn axis_factors_follow_the_exponential() {
-        let mut out = vec![0.0; 60];
-        axis_factors(0.07, &mut out);
+    fn axis_factors_are_the_gaussian_in_f32() {
+        let mut out = vec![0f32; 60];
+        axis_factors(1.0, 1.0, 2.0, &mut out);
         for (k, g) in out.iter().enumerate() {
-            let exponent = 0.07 * (k * k) as f64;
-            if exponent > MAX_EXPONENT {
+            let d = k as f64;
+            let want = (-(d * d) / (2.0 * 2.0 * 2.0)).exp() as f32;
+            if want < WEIGHT_FLOOR {
                 assert_eq!(*g, 0.0, "{k}");
             } else {
-                let want = (-exponent).exp();
-                assert!((g - want).abs() <= 1e-13 * want, "{k}: {g} vs {want}");
+                assert_eq!(*g, want, "{k}");
             }
         }
-        axis_factors(40.0, &mut out);
-        assert_eq!(out[0], 1.0);
-        assert!(out[1] > 0.0 && out[3] == 0.0);
-        assert!(out.iter().all(|g| *g == 0.0 || g.is_normal()));
+        assert!(out.iter().all(|g| *g == 0.0 || (g * g).is_normal()));
     }
 }

@@ -176,9 +176,8 @@ pub(crate) fn batch_sums(som: &Som, data: &Samples) -> BatchSums {
                         }
                     }
                 } else {
-                    for (s, v) in sum.iter_mut().zip(x) {
-                        *s += *v as f64;
-                    }
+                    // s + 1·x = s + x exactly: the vector kernel changes no bit.
+                    crate::kernels::add_scaled(sum, x, 1.0);
                     count[0] += 1.0;
                 }
             }
