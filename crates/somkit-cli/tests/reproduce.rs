@@ -1,6 +1,45 @@
-//! `somkit reproduce --quick`: every figure of the report, and REPORT.md linking them.
+//! `somkit reproduce --quick`: every figure of the report, and REPORT.md linking them; the
+//! parts run at the same time with the same results as one after the other.
 
 use crate::common::*;
+
+/// `reproduce.json` without what depends on the clock (any `…seconds` and the threads).
+fn without_times(v: &serde_json::Value) -> serde_json::Value {
+    match v {
+        serde_json::Value::Object(map) => map
+            .iter()
+            .filter(|(k, _)| !k.ends_with("seconds") && *k != "threads")
+            .map(|(k, v)| (k.clone(), without_times(v)))
+            .collect(),
+        serde_json::Value::Array(items) => items.iter().map(without_times).collect(),
+        other => other.clone(),
+    }
+}
+
+fn reproduce_json(out: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(out.join("reproduce.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn parallel_reproduction_equals_a_sequential_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut results = Vec::new();
+    for threads in ["1", "3"] {
+        let out = dir.path().join(format!("report-{threads}"));
+        run_json(
+            somkit()
+                .env("RAYON_NUM_THREADS", threads)
+                .args(["reproduce", "--quick"])
+                .arg("--out")
+                .arg(&out),
+        );
+        let r = reproduce_json(&out);
+        assert_eq!(r["threads"], threads.parse::<u64>().unwrap());
+        results.push(without_times(&r));
+    }
+    assert!(results[0]["digits"]["runs"].as_array().unwrap().len() == 4);
+    assert_eq!(results[0], results[1]);
+}
 
 #[test]
 fn quick_reproduction_writes_the_report_with_every_picture() {
@@ -41,9 +80,7 @@ fn quick_reproduction_writes_the_report_with_every_picture() {
         links += 1;
     }
     assert!(links >= 20, "{links} pictures");
-    let r: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("reproduce.json")).unwrap())
-            .unwrap();
+    let r = reproduce_json(&out);
     let rows = r["table_1_1"].as_array().unwrap();
     let counts: Vec<u64> = rows
         .iter()

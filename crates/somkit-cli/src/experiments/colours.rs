@@ -17,6 +17,7 @@ use std::f64::consts::SQRT_2;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
+use rayon::prelude::*;
 use serde::{Serialize, Serializer};
 use somkit::{Grid, Init, Order, Samples, Schedule, Som, TimeUnit, TrainConfig};
 use somkit_viz::{draw_curves, draw_snapshot_strip, CurveOptions, Series, Snapshot, StripOptions};
@@ -379,17 +380,27 @@ fn rates(
     let grid = Grid::rectangular(plan.rate_side, plan.rate_side)?;
     let mut rates = Vec::new();
     let mut bar = progress.bar((plan.rates.len() * plan.seeds) as u64, "learning rates");
-    for &rate in &plan.rates {
+    // Every (rate, seed) run is independent: all of them at the same time, then summed in
+    // the order of a sequential run.
+    let runs: Vec<(f64, u64)> = plan
+        .rates
+        .iter()
+        .flat_map(|&rate| (0..plan.seeds as u64).map(move |s| (rate, plan.seed + s)))
+        .collect();
+    let curves = runs
+        .par_iter()
+        .map(|&(rate, seed)| Ok(te_run(&grid, samples, plan, rate, seed)?.0))
+        .collect::<Result<Vec<Vec<f64>>>>()?;
+    bar.inc(curves.len() as u64);
+    for (i, &rate) in plan.rates.iter().enumerate() {
+        let curves = &curves[i * plan.seeds..(i + 1) * plan.seeds];
         let mut epochs_to_zero = Vec::new();
         let mut sum_te = vec![0.0; plan.rate_epochs + 1];
-        for s in 0..plan.seeds as u64 {
-            let seed = plan.seed + s;
-            let te = te_run(&grid, samples, plan, rate, seed)?.0;
-            epochs_to_zero.push(first_zero(&te));
-            for (acc, v) in sum_te.iter_mut().zip(&te) {
+        for te in curves {
+            epochs_to_zero.push(first_zero(te));
+            for (acc, v) in sum_te.iter_mut().zip(te) {
                 *acc += v;
             }
-            bar.inc(1);
         }
         let reached: Vec<usize> = epochs_to_zero.iter().flatten().copied().collect();
         rates.push(RateResult {

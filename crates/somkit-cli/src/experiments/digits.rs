@@ -11,6 +11,7 @@
 use std::time::Instant;
 
 use anyhow::Result;
+use rayon::prelude::*;
 use serde::{Serialize, Serializer};
 use somkit::{Grid, Init, Order, Samples, Schedule, Som, TimeUnit, TrainConfig, Trainer};
 use somkit_viz::{draw_curves, CurveOptions, Series};
@@ -146,8 +147,17 @@ pub fn experiment(
         test_labels: mnist.test.labels().expect("MNIST has labels"),
     };
     let mut files = DigitsFigures::default();
-    let mut runs = learning_rates(plan, &split, out, &mut files, progress)?;
-    runs.push(batch_map(plan, &split, out, &mut files, progress)?);
+    // The four trainings are independent: they run at the same time.
+    let (online, batch) = rayon::join(
+        || learning_rates(plan, &split, progress),
+        || batch_map(plan, &split, progress),
+    );
+    let online = online?;
+    let (batch, batch_som) = batch?;
+    draw_learning_rates(plan, &online, out, &mut files)?;
+    draw_batch_map(plan, &batch_som, &split, out, &mut files)?;
+    let mut runs: Vec<DigitsRun> = online.into_iter().map(|o| o.run).collect();
+    runs.push(batch);
     Ok(DigitsResult {
         plan: plan.clone(),
         runs,
@@ -156,15 +166,16 @@ pub fn experiment(
     })
 }
 
+/// One online run of Figures 4.5 and 4.6, with its loss curve and its map.
+struct OnlineRun {
+    run: DigitsRun,
+    series: Series,
+    som: Som,
+}
+
 /// Figures 4.5 and 4.6: online runs with a constant, a linear and an exponential learning
-/// rate; the exponential run's map is the feature map.
-fn learning_rates(
-    plan: &DigitsPlan,
-    split: &Split,
-    out: &OutDir,
-    files: &mut DigitsFigures,
-    progress: &Progress,
-) -> Result<Vec<DigitsRun>> {
+/// rate, at the same time.
+fn learning_rates(plan: &DigitsPlan, split: &Split, progress: &Progress) -> Result<Vec<OnlineRun>> {
     let grid = Grid::rectangular(plan.side, plan.side)?;
     let schedules = [
         ("constant", "0.3", Schedule::constant(0.3)),
@@ -175,38 +186,48 @@ fn learning_rates(
             Schedule::exponential(1.0, (plan.epochs * split.train.len()) as f64),
         ),
     ];
-    let mut runs = Vec::new();
-    let mut series = Vec::new();
-    for (name, formula, lr) in schedules {
-        let mut som = Som::initialised(grid, &split.train, &Init::Samples, plan.seed)?;
-        let trainer = TrainConfig::online(plan.epochs)
-            .learning_rate(lr)
-            .radius(Schedule::linear(plan.side as f64 / 2.0, 0.5))
-            .time_unit(TimeUnit::Iteration)
-            .order(Order::Shuffled)
-            .seed(plan.seed)
-            .check(&grid)?;
-        let label = format!("digits, {name} rate");
-        let run = measured_run(&trainer, &mut som, split, progress, &label)?;
-        series.push(Series {
-            name: format!("{name}: {formula}"),
-            points: run
-                .loss
-                .iter()
-                .enumerate()
-                .map(|(e, &l)| (e as f64, l))
-                .collect(),
-        });
-        runs.push(DigitsRun {
-            name: format!("{0} x {0} online, {name}", plan.side),
-            schedule: formula.into(),
-            ..run
-        });
-        if name == "exponential" {
-            draw_feature_map(plan, &som, &series, out, files)?;
-        }
-    }
-    Ok(runs)
+    schedules
+        .into_par_iter()
+        .map(|(name, formula, lr)| {
+            let mut som = Som::initialised(grid, &split.train, &Init::Samples, plan.seed)?;
+            let trainer = TrainConfig::online(plan.epochs)
+                .learning_rate(lr)
+                .radius(Schedule::linear(plan.side as f64 / 2.0, 0.5))
+                .time_unit(TimeUnit::Iteration)
+                .order(Order::Shuffled)
+                .seed(plan.seed)
+                .check(&grid)?;
+            let label = format!("digits, {name} rate");
+            let run = measured_run(&trainer, &mut som, split, progress, &label)?;
+            let series = Series {
+                name: format!("{name}: {formula}"),
+                points: run
+                    .loss
+                    .iter()
+                    .enumerate()
+                    .map(|(e, &l)| (e as f64, l))
+                    .collect(),
+            };
+            let run = DigitsRun {
+                name: format!("{0} x {0} online, {name}", plan.side),
+                schedule: formula.into(),
+                ..run
+            };
+            Ok(OnlineRun { run, series, som })
+        })
+        .collect()
+}
+
+/// The loss curves of the three runs, and the exponential run's map as the feature map.
+fn draw_learning_rates(
+    plan: &DigitsPlan,
+    online: &[OnlineRun],
+    out: &OutDir,
+    files: &mut DigitsFigures,
+) -> Result<()> {
+    let series: Vec<Series> = online.iter().map(|o| o.series.clone()).collect();
+    let exponential = &online.last().expect("three runs").som;
+    draw_feature_map(plan, exponential, &series, out, files)
 }
 
 fn draw_feature_map(
@@ -235,13 +256,7 @@ fn draw_feature_map(
 }
 
 /// Beyond the report: a larger batch map from a PCA start.
-fn batch_map(
-    plan: &DigitsPlan,
-    split: &Split,
-    out: &OutDir,
-    files: &mut DigitsFigures,
-    progress: &Progress,
-) -> Result<DigitsRun> {
+fn batch_map(plan: &DigitsPlan, split: &Split, progress: &Progress) -> Result<(DigitsRun, Som)> {
     let bs = plan.batch_side;
     let grid = Grid::rectangular(bs, bs)?;
     let mut som = Som::initialised(grid, &split.train, &Init::Pca, plan.seed)?;
@@ -249,20 +264,32 @@ fn batch_map(
         .radius(Schedule::linear(bs as f64 / 2.0, 0.75))
         .check(&grid)?;
     let run = measured_run(&trainer, &mut som, split, progress, "digits, batch map")?;
-    let title = format!("{bs} x {bs} batch map");
-    files.batch_map = mosaic(out, "batch_feature_map", &som, (28, 28), &title)?;
-    files.batch_hits = hit_map(
-        out,
-        "batch_hit_map",
-        &som,
-        &split.train,
-        "Training digits per unit",
-    )?;
-    Ok(DigitsRun {
+    let run = DigitsRun {
         name: format!("{bs} x {bs} batch, PCA start"),
         schedule: "batch (no rate)".into(),
         ..run
-    })
+    };
+    Ok((run, som))
+}
+
+fn draw_batch_map(
+    plan: &DigitsPlan,
+    som: &Som,
+    split: &Split,
+    out: &OutDir,
+    files: &mut DigitsFigures,
+) -> Result<()> {
+    let bs = plan.batch_side;
+    let title = format!("{bs} x {bs} batch map");
+    files.batch_map = mosaic(out, "batch_feature_map", som, (28, 28), &title)?;
+    files.batch_hits = hit_map(
+        out,
+        "batch_hit_map",
+        som,
+        &split.train,
+        "Training digits per unit",
+    )?;
+    Ok(())
 }
 
 /// Trains `som` measuring every epoch, votes the training labels and classifies the

@@ -6,7 +6,7 @@
 //! seeded random instances of the same size on the same 8 × 8 plane; its arithmetic (the
 //! arrangement count, the z-score) is checked on its own numbers.
 //!
-//! - [`runner`]: every part in turn, timed;
+//! - [`runner`]: every part, at the same time on the available cores, timed;
 //! - [`experiments`]: the parts only this command runs (the colour and MNIST experiments
 //!   are [`crate::experiments`]' own);
 //! - [`published`]: the report's numbers;
@@ -100,7 +100,8 @@ pub struct ReproduceResult {
     pub comparison7: Vec<MethodRow>,
     /// Ni & Yang's foraging experiments.
     pub forage: ForageReproduction,
-    /// Seconds per part.
+    /// Seconds per part (the parts run at the same time, so these add up to more than
+    /// the whole run).
     pub seconds: Vec<(String, f64)>,
     /// Rayon threads used.
     pub threads: usize,

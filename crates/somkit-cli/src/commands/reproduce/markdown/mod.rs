@@ -55,6 +55,11 @@ pub fn document(r: &ReproduceResult, total_seconds: f64) -> String {
     forage::section(&mut md, &r.forage);
     errata(&mut md);
     md.heading(2, "Run time");
+    md.para(
+        "The parts are independent and run at the same time on the available cores (their \
+         results are those of one part after the other), so their times add up to more than \
+         the total.",
+    );
     md.table(&seconds_table(&r.seconds, total_seconds));
     md.finish().to_string()
 }
