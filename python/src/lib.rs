@@ -9,6 +9,7 @@
 mod arrays;
 mod assign;
 mod config;
+mod costs;
 mod errors;
 mod grid;
 mod report;
@@ -27,6 +28,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<report::PyEpochReport>()?;
     m.add_class::<report::PyTrainReport>()?;
     m.add("SomkitError", m.py().get_type::<errors::SomkitError>())?;
+    errors::install_panic_hook();
     assign::register(m)?;
+    costs::register(m)?;
     Ok(())
 }

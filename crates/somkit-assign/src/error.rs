@@ -132,6 +132,25 @@ pub enum AssignError {
         /// The value.
         value: f64,
     },
+    /// A cost matrix entry cannot be optimised: NaN, or the infinity that is not the
+    /// forbidden-pair marker of the goal.
+    #[error("the cost matrix contains invalid numeric entries: entry ({row}, {col}) is {value} ({reason})")]
+    InvalidCost {
+        /// Row index.
+        row: usize,
+        /// Column index.
+        col: usize,
+        /// The value.
+        value: f64,
+        /// Why it is refused.
+        reason: &'static str,
+    },
+    /// Every assignment of the cost matrix uses a forbidden (infinite) entry.
+    #[error("the cost matrix is infeasible: every assignment of {pairs} pairs uses a forbidden (infinite) entry")]
+    InfeasibleCosts {
+        /// Number of pairs an assignment has, min(rows, cols).
+        pairs: usize,
+    },
     /// An assignment does not fit the instance.
     #[error("invalid assignment: {reason}")]
     InvalidAssignment {

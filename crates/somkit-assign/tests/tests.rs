@@ -1,5 +1,6 @@
 //! Integration tests (one binary, so the crate links once).
 mod common;
+mod costs;
 mod enumerate;
 mod exact;
 mod instance;

@@ -10,6 +10,8 @@ robots); the cost is the total straight-line distance.
 * :func:`random` — a uniformly random arrangement and the expected cost of one.
 * :func:`enumerate` — every arrangement: exact count M!·S(K, M), min, max, mean, standard
   deviation, a histogram and the exact rank of given assignments.
+* :func:`linear_sum_assignment` — the optimal assignment of any cost matrix, a drop-in for
+  ``scipy.optimize.linear_sum_assignment``.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ __all__ = [
     "arrangement_count",
     "enumerate",
     "exact",
+    "linear_sum_assignment",
     "random",
     "som",
 ]
@@ -227,6 +230,31 @@ def enumerate(
     h = d.pop("histogram")
     ranks = [Rank(**r) for r in d.pop("ranks")]
     return Enumeration(histogram=Histogram(**h), ranks=ranks, **d)
+
+
+def linear_sum_assignment(cost_matrix, maximize=False):
+    """The optimal assignment of a cost matrix, with the semantics of
+    ``scipy.optimize.linear_sum_assignment``.
+
+    ``cost_matrix`` is a 2-D array of ``rows × cols`` costs (float, integer or boolean, or
+    anything numpy reads as one). min(rows, cols) pairs are chosen, each row and each
+    column at most once, so that the sum of their costs is minimal (maximal with
+    ``maximize=True``). An entry of +inf (-inf when maximising) forbids that pair.
+
+    Returns ``(row_ind, col_ind)``, two int64 arrays sorted by row: the optimum is
+    ``cost_matrix[row_ind, col_ind].sum()``. Raises ``ValueError`` for a matrix that is
+    not 2-D, holds NaN (or -inf when minimising, +inf when maximising), or has no
+    assignment that avoids the forbidden pairs; ``TypeError`` for a dtype that cannot be
+    cast safely to float64.
+
+    >>> linear_sum_assignment([[4, 1, 3], [2, 0, 5], [3, 2, 2]])
+    (array([0, 1, 2]), array([1, 0, 2]))
+    """
+    # scipy converts with numpy's "safe" casting rule, then checks the dimensions.
+    costs = np.asarray(cost_matrix).astype(np.float64, casting="safe", copy=False)
+    if costs.ndim != 2:
+        raise ValueError("expected a matrix (2-D array), got a %d array" % costs.ndim)
+    return _native.linear_sum_assignment(np.ascontiguousarray(costs), bool(maximize))
 
 
 def arrangement_count(robots: int, targets: int) -> Optional[int]:

@@ -1,14 +1,32 @@
 //! The linear assignment problem, solved by a shortest-augmenting-path method of the
-//! Jonker–Volgenant family (LAPJV: column reduction, reduction transfer, augmenting row
-//! reduction, then Dijkstra-like augmentation; R. Jonker and A. Volgenant, Computing 38,
-//! 1987).
+//! Jonker–Volgenant family (LAPJV; R. Jonker and A. Volgenant, Computing 38, 1987).
 //!
-//! The solver works in O(n³) time in the worst case and O(n) memory besides the matrix.
-//! The augmenting row reduction phase is bounded so that floating-point ties cannot make
-//! it cycle; the rows it leaves are handled by the exact augmentation phase.
+//! A square matrix goes through the four phases of LAPJV:
+//!
+//! 1. **Column reduction**: every column's price v_j is its smallest entry, and the column
+//!    is offered to the row holding it. A column whose minimum is tied goes to an
+//!    unassigned row with the same entry, so a matrix of equal entries is solved here, on
+//!    the diagonal.
+//! 2. **Reduction transfer** from the rows that received one column: that column's price
+//!    drops so the row's second-best reduced cost is also its best.
+//! 3. **Augmenting row reduction**, two passes: a free row takes its cheapest column
+//!    (lowering its price to the second-cheapest), evicting the row that held it. The
+//!    passes are bounded, so that floating-point ties cannot make them cycle.
+//! 4. **Augmentation**: from each row still free, a Dijkstra-like search over the reduced
+//!    costs c_ij − v_j finds the shortest alternating path to a free column; the prices of
+//!    the scanned columns move so every reduced cost stays non-negative.
+//!
+//! A wide matrix (fewer rows than columns) runs phase 4 alone from zero prices, which keeps
+//! the prices of the free columns equal (zero) and so the result optimal; a tall matrix is
+//! solved transposed ([`super::costs`]). The solver works in O(n³) time in the worst case
+//! and O(n) memory besides the matrix. Entries must be finite; [`super::costs`] scales and
+//! substitutes them so that no intermediate sum overflows.
 
 use crate::error::{AssignError, Result};
 
+use super::costs::{self, Costs, Goal};
+
+/// The marker of an unassigned row or column.
 const NONE: usize = usize::MAX;
 
 /// A dense cost matrix, row-major, with finite entries.
@@ -29,14 +47,7 @@ pub struct CostMatrix {
 impl CostMatrix {
     /// A matrix from its row-major values; checks the length and that every value is finite.
     pub fn new(rows: usize, cols: usize, data: Vec<f64>) -> Result<Self> {
-        if rows.checked_mul(cols) != Some(data.len()) {
-            return Err(AssignError::BadShape {
-                rows,
-                cols,
-                len: data.len(),
-                reason: "rows x cols must equal the number of values",
-            });
-        }
+        costs::check_shape(rows, cols, data.len())?;
         if let Some(p) = data.iter().position(|v| !v.is_finite()) {
             return Err(AssignError::NonFiniteCost {
                 row: p / cols,
@@ -53,7 +64,7 @@ impl CostMatrix {
         cols: usize,
         mut f: impl FnMut(usize, usize) -> f64,
     ) -> Result<Self> {
-        let mut data = Vec::with_capacity(rows * cols);
+        let mut data = Vec::with_capacity(rows.saturating_mul(cols));
         for i in 0..rows {
             for j in 0..cols {
                 data.push(f(i, j));
@@ -83,6 +94,11 @@ impl CostMatrix {
         &self.data
     }
 
+    /// The matrix as a borrowed [`Costs`] view.
+    pub fn costs(&self) -> Costs<'_> {
+        Costs::from_parts(self.rows, self.cols, &self.data)
+    }
+
     /// The matrix with every entry negated (to maximise instead of minimise).
     pub fn negated(&self) -> CostMatrix {
         CostMatrix {
@@ -109,7 +125,8 @@ pub struct LapSolution {
 /// Solves the linear assignment problem: every row gets a distinct column when
 /// rows ≤ cols (every column a distinct row when cols < rows), at minimum total cost.
 ///
-/// A rectangular matrix is padded with zero-cost rows or columns to a square one.
+/// For infinite entries (forbidden pairs) and maximisation, see
+/// [`super::linear_sum_assignment`].
 ///
 /// ```
 /// use somkit_assign::exact::{lap, CostMatrix};
@@ -120,119 +137,157 @@ pub struct LapSolution {
 /// # Ok::<(), somkit_assign::AssignError>(())
 /// ```
 pub fn solve(m: &CostMatrix) -> LapSolution {
-    let (r, c) = (m.rows, m.cols);
-    if r == 0 || c == 0 {
-        return LapSolution {
-            row_to_col: vec![None; r],
-            col_to_row: vec![None; c],
-            cost: 0.0,
-        };
-    }
-    let n = r.max(c);
-    let rowsol = if r == c {
-        solve_square(n, &m.data)
-    } else {
-        let mut sq = vec![0.0; n * n];
-        for i in 0..r {
-            sq[i * n..i * n + c].copy_from_slice(&m.data[i * c..(i + 1) * c]);
-        }
-        solve_square(n, &sq)
-    };
-    let mut row_to_col = vec![None; r];
-    let mut col_to_row = vec![None; c];
-    let mut cost = 0.0;
-    for (i, &j) in rowsol.iter().enumerate().take(r) {
-        if j < c {
-            row_to_col[i] = Some(j);
-            col_to_row[j] = Some(i);
-            cost += m.get(i, j);
-        }
-    }
-    LapSolution {
-        row_to_col,
-        col_to_row,
-        cost,
-    }
+    costs::solve_finite(m.costs(), Goal::Minimise)
 }
 
 /// Solves a square problem given as `n * n` row-major finite values; returns the column
-/// of each row. The caller guarantees the length and finiteness.
+/// of each row. The caller guarantees the length and finiteness, and that sums of a few
+/// times n entries stay finite.
 pub(crate) fn solve_square(n: usize, c: &[f64]) -> Vec<usize> {
     debug_assert_eq!(c.len(), n * n);
+    if n == 0 {
+        return Vec::new();
+    }
     if n == 1 {
         return vec![0];
     }
-    let mut rowsol = vec![NONE; n];
-    let mut colsol = vec![NONE; n];
-    let mut v = vec![f64::INFINITY; n];
-
-    // Column reduction, scanning the matrix by rows (cache friendly): v_j = min_i c_ij.
-    let mut argmin = vec![0usize; n];
-    for i in 0..n {
-        let row = &c[i * n..(i + 1) * n];
-        for ((vj, aj), &cij) in v.iter_mut().zip(argmin.iter_mut()).zip(row) {
-            if cij < *vj {
-                *vj = cij;
-                *aj = i;
-            }
-        }
-    }
-    let mut matches = vec![0u32; n];
-    for j in (0..n).rev() {
-        let i = argmin[j];
-        matches[i] += 1;
-        if matches[i] == 1 {
-            rowsol[i] = j;
-            colsol[j] = i;
-        } else if v[j] < v[rowsol[i]] {
-            let j1 = rowsol[i];
-            rowsol[i] = j;
-            colsol[j] = i;
-            colsol[j1] = NONE;
-        } else {
-            colsol[j] = NONE;
-        }
-    }
-
-    // Reduction transfer from rows assigned once.
-    let mut free = Vec::with_capacity(n);
-    for i in 0..n {
-        if matches[i] == 0 {
-            free.push(i);
-        } else if matches[i] == 1 {
-            let j1 = rowsol[i];
-            let row = &c[i * n..(i + 1) * n];
-            let mut min = f64::INFINITY;
-            for (j, (&cij, &vj)) in row.iter().zip(&v).enumerate() {
-                let h = cij - vj;
-                if h < min && j != j1 {
-                    min = h;
-                }
-            }
-            v[j1] -= min;
-        }
-    }
-
-    // Augmenting row reduction, two passes.
+    let mut state = State::new(n, n);
+    let offered = state.reduce_columns(c);
+    let mut free = state.transfer_reductions(c, &offered);
     for _ in 0..2 {
         if free.is_empty() {
             break;
         }
-        let prv = free.len();
+        free = state.reduce_rows(c, &free);
+    }
+    state.augment(c, &free);
+    state.rowsol
+}
+
+/// Solves a wide problem (`rows < cols`, row-major finite values): returns the distinct
+/// column of each row. Same guarantees as [`solve_square`].
+pub(crate) fn solve_wide(rows: usize, cols: usize, c: &[f64]) -> Vec<usize> {
+    debug_assert!(rows <= cols);
+    debug_assert_eq!(c.len(), rows * cols);
+    let mut state = State::new(rows, cols);
+    state.v.fill(0.0);
+    let free: Vec<usize> = (0..rows).collect();
+    state.augment(c, &free);
+    state.rowsol
+}
+
+/// The assignment and the column prices while the phases run.
+struct State {
+    cols: usize,
+    /// Column of each row, or [`NONE`].
+    rowsol: Vec<usize>,
+    /// Row of each column, or [`NONE`].
+    colsol: Vec<usize>,
+    /// Column prices; the reduced cost of (i, j) is c_ij − v_j.
+    v: Vec<f64>,
+}
+
+impl State {
+    fn new(rows: usize, cols: usize) -> Self {
+        State {
+            cols,
+            rowsol: vec![NONE; rows],
+            colsol: vec![NONE; cols],
+            v: vec![f64::INFINITY; cols],
+        }
+    }
+
+    fn row<'c>(&self, c: &'c [f64], i: usize) -> &'c [f64] {
+        &c[i * self.cols..(i + 1) * self.cols]
+    }
+
+    /// Phase 1: v_j = min_i c_ij, each column offered to the row holding its minimum (a
+    /// free one among tied rows). Returns how many columns each row was offered.
+    fn reduce_columns(&mut self, c: &[f64]) -> Vec<u32> {
+        let n = self.cols;
+        // One pass by rows (cache friendly) for the minima and whether they are tied.
+        let mut argmin = vec![0usize; n];
+        let mut tied = vec![false; n];
+        for i in 0..n {
+            let row = self.row(c, i);
+            for (j, &cij) in row.iter().enumerate() {
+                if cij < self.v[j] {
+                    self.v[j] = cij;
+                    argmin[j] = i;
+                    tied[j] = false;
+                } else if cij == self.v[j] {
+                    tied[j] = true;
+                }
+            }
+        }
+        let mut offered = vec![0u32; n];
+        for j in 0..n {
+            let mut i = argmin[j];
+            if self.rowsol[i] != NONE && tied[j] {
+                if let Some(other) =
+                    (0..n).find(|&r| self.rowsol[r] == NONE && c[r * n + j] == self.v[j])
+                {
+                    i = other;
+                }
+            }
+            offered[i] += 1;
+            if self.rowsol[i] == NONE {
+                self.rowsol[i] = j;
+                self.colsol[j] = i;
+            } else if self.v[j] < self.v[self.rowsol[i]] {
+                let j1 = self.rowsol[i];
+                self.rowsol[i] = j;
+                self.colsol[j] = i;
+                self.colsol[j1] = NONE;
+            }
+        }
+        offered
+    }
+
+    /// Phase 2: for each row offered exactly one column, lowers that column's price by the
+    /// row's second-smallest reduced cost. Returns the rows left without a column.
+    fn transfer_reductions(&mut self, c: &[f64], offered: &[u32]) -> Vec<usize> {
+        let mut free = Vec::new();
+        for (i, &count) in offered.iter().enumerate() {
+            let j1 = self.rowsol[i];
+            if j1 == NONE {
+                free.push(i);
+            } else if count == 1 {
+                let row = self.row(c, i);
+                let mut min = f64::INFINITY;
+                for (j, (&cij, &vj)) in row.iter().zip(&self.v).enumerate() {
+                    let h = cij - vj;
+                    if h < min && j != j1 {
+                        min = h;
+                    }
+                }
+                self.v[j1] -= min;
+            }
+        }
+        free
+    }
+
+    /// Phase 3, one pass of augmenting row reduction over the free rows; returns the rows
+    /// still free.
+    fn reduce_rows(&mut self, c: &[f64], free: &[usize]) -> Vec<usize> {
+        let n = self.cols;
+        let mut queue = free.to_vec();
+        let prv = queue.len();
         let mut k = 0;
         let mut nf = 0;
         let mut restarts = 0usize;
         let cap = 4 * n + 16;
         while k < prv {
-            let i = free[k];
+            let i = queue[k];
             k += 1;
-            let row = &c[i * n..(i + 1) * n];
-            let mut umin = row[0] - v[0];
+            let row = self.row(c, i);
+            // The smallest and second-smallest reduced costs of the row.
+            let mut umin = row[0] - self.v[0];
             let mut j1 = 0;
             let mut usub = f64::INFINITY;
             let mut j2 = NONE;
-            for j in 1..n {
-                let h = row[j] - v[j];
+            for (j, (&cij, &vj)) in row.iter().zip(&self.v).enumerate().skip(1) {
+                let h = cij - vj;
                 if h < usub {
                     if h >= umin {
                         usub = h;
@@ -245,41 +300,71 @@ pub(crate) fn solve_square(n: usize, c: &[f64]) -> Vec<usize> {
                     }
                 }
             }
-            let mut i0 = colsol[j1];
+            let mut i0 = self.colsol[j1];
             let mut decreased = false;
             if umin < usub {
-                let nv = v[j1] - (usub - umin);
-                if nv < v[j1] {
-                    v[j1] = nv;
+                let nv = self.v[j1] - (usub - umin);
+                if nv < self.v[j1] {
+                    self.v[j1] = nv;
                     decreased = true;
                 }
             } else if i0 != NONE {
                 j1 = j2;
-                i0 = colsol[j2];
+                i0 = self.colsol[j2];
             }
-            rowsol[i] = j1;
-            colsol[j1] = i;
+            self.rowsol[i] = j1;
+            self.colsol[j1] = i;
             if i0 != NONE {
-                rowsol[i0] = NONE;
+                self.rowsol[i0] = NONE;
                 if decreased && restarts < cap {
                     restarts += 1;
                     k -= 1;
-                    free[k] = i0;
+                    queue[k] = i0;
                 } else {
-                    free[nf] = i0;
+                    queue[nf] = i0;
                     nf += 1;
                 }
             }
         }
-        free.truncate(nf);
+        queue.truncate(nf);
+        queue
     }
 
-    // Augmentation: a shortest augmenting path from each remaining free row.
+    /// Phase 4: a shortest augmenting path from each free row (rows ≤ columns).
+    fn augment(&mut self, c: &[f64], free: &[usize]) {
+        augment(
+            c,
+            self.cols,
+            free,
+            &mut self.rowsol,
+            &mut self.colsol,
+            &mut self.v,
+        );
+    }
+}
+
+/// Phase 4 on explicit slices (so that the hot loops see equal lengths): for each free row,
+/// a Dijkstra search over the reduced costs c_ij − v_j finds the shortest alternating path
+/// to a free column, the prices of the scanned columns move, and the path is flipped.
+///
+/// `collist` keeps the columns in three runs: scanned `[..low]`, at the current distance
+/// `min` but not yet scanned `[low..up]`, and the rest `[up..]`.
+fn augment(
+    c: &[f64],
+    n: usize,
+    free: &[usize],
+    rowsol: &mut [usize],
+    colsol: &mut [usize],
+    v: &mut [f64],
+) {
+    let colsol = &mut colsol[..n];
+    let v = &mut v[..n];
     let mut d = vec![0.0f64; n];
     let mut pred = vec![0usize; n];
     let mut collist: Vec<usize> = (0..n).collect();
-    for &freerow in &free {
-        let row = &c[freerow * n..(freerow + 1) * n];
+    let (d, pred, collist) = (&mut d[..n], &mut pred[..n], &mut collist[..n]);
+    for &freerow in free {
+        let row = &c[freerow * n..][..n];
         for j in 0..n {
             d[j] = row[j] - v[j];
             pred[j] = freerow;
@@ -289,8 +374,7 @@ pub(crate) fn solve_square(n: usize, c: &[f64]) -> Vec<usize> {
         let mut up = 0usize;
         let mut last = 0usize; // columns collist[..last] are scanned
         let mut min = 0.0;
-        let endofpath;
-        'search: loop {
+        let endofpath = 'search: loop {
             if up == low {
                 // Next set of columns at the minimal distance.
                 last = low;
@@ -312,38 +396,36 @@ pub(crate) fn solve_square(n: usize, c: &[f64]) -> Vec<usize> {
                 }
                 for &j in &collist[low..up] {
                     if colsol[j] == NONE {
-                        endofpath = j;
-                        break 'search;
+                        break 'search j;
                     }
                 }
             }
-            // Scan a column at distance `min`.
+            // Scan a column at distance `min`: relax the rest through its row.
             let j1 = collist[low];
             low += 1;
             let i = colsol[j1];
-            let rowi = &c[i * n..(i + 1) * n];
+            let rowi = &c[i * n..][..n];
             let h = rowi[j1] - v[j1] - min;
-            let mut k = up;
-            while k < n {
+            let first = up;
+            for k in first..n {
                 let j = collist[k];
                 let v2 = rowi[j] - v[j] - h;
                 if v2 < d[j] {
                     pred[j] = i;
+                    d[j] = v2;
                     if v2 == min {
+                        // At the current distance already: a free column ends the path,
+                        // another one joins the columns to scan.
                         if colsol[j] == NONE {
-                            d[j] = v2;
-                            endofpath = j;
-                            break 'search;
+                            break 'search j;
                         }
                         collist[k] = collist[up];
                         collist[up] = j;
                         up += 1;
                     }
-                    d[j] = v2;
                 }
-                k += 1;
             }
-        }
+        };
         // Update the prices of the scanned columns.
         for &j in &collist[..last] {
             v[j] += d[j] - min;
@@ -359,5 +441,4 @@ pub(crate) fn solve_square(n: usize, c: &[f64]) -> Vec<usize> {
             }
         }
     }
-    rowsol
 }

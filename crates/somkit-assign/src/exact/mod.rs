@@ -7,9 +7,14 @@
 //! nearest target). With exactly n_j robots per target, the remaining columns cost 0 and
 //! the robots on them stay idle. Both are solved in O(K³) by [`lap::solve`]; the problem is
 //! polynomial, not NP-complete.
+//!
+//! [`linear_sum_assignment`] solves any cost matrix directly, with scipy's semantics:
+//! rectangular, minimised or maximised, infinite entries forbidding a pair ([`costs`]).
 
+pub mod costs;
 pub mod lap;
 
+pub use costs::{linear_sum_assignment, Costs, Goal};
 pub use lap::{CostMatrix, LapSolution};
 
 use crate::assignment::Assignment;
