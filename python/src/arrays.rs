@@ -66,12 +66,21 @@ pub fn contiguous<'py, T: Element>(
             shape_text(untyped.shape())
         )));
     }
+    // An overflow of the conversion (a float64 beyond the float32 range) is reported by
+    // `read_f32` with the value and its place, not by a numpy warning.
+    let quiet = np.call_method(
+        "errstate",
+        (),
+        Some(&[("over", "ignore")].into_py_dict(py)?),
+    )?;
+    quiet.call_method0("__enter__")?;
     let converted = np.call_method(
         "ascontiguousarray",
         (arr,),
         Some(&[("dtype", numpy::dtype::<T>(py))].into_py_dict(py)?),
-    )?;
-    Ok(converted.cast_into::<PyArrayDyn<T>>()?)
+    );
+    quiet.call_method1("__exit__", (py.None(), py.None(), py.None()))?;
+    Ok(converted?.cast_into::<PyArrayDyn<T>>()?)
 }
 
 /// A shape as Python prints it: `(3, 4)`, `(5,)`.
@@ -101,16 +110,52 @@ pub fn require_cols(shape: &[usize], cols: usize, name: &str, layout: &str) -> P
 }
 
 /// `obj` read as a C-contiguous float32 array (see [`contiguous`]), borrowed for reading.
+///
+/// A finite value that the conversion to float32 turned into an infinity (beyond about
+/// ±3.4e38) is an error that names it, rather than an "infinite value" later on.
 pub fn read_f32<'py>(
     obj: &Bound<'py, PyAny>,
     name: &str,
     ndim: usize,
     layout: &str,
 ) -> PyResult<numpy::PyReadonlyArrayDyn<'py, f32>> {
-    readonly(
+    let arr = readonly(
         contiguous::<f32>(obj, name, ndim, layout, Accept::Real)?,
         name,
-    )
+    )?;
+    if !arr.as_any().is(obj) {
+        check_f32_range(obj, &arr, name)?;
+    }
+    Ok(arr)
+}
+
+/// Fails when a finite value of `source` became infinite in its float32 copy `converted`.
+fn check_f32_range(
+    source: &Bound<'_, PyAny>,
+    converted: &numpy::PyReadonlyArrayDyn<'_, f32>,
+    name: &str,
+) -> PyResult<()> {
+    let Some(p) = values(converted).iter().position(|v| v.is_infinite()) else {
+        return Ok(());
+    };
+    let np = source.py().import("numpy")?;
+    let original: f64 = np
+        .call_method1("asarray", (source,))?
+        .getattr("flat")?
+        .get_item(p)?
+        .extract()?;
+    if !original.is_finite() {
+        return Ok(());
+    }
+    let shape = converted.shape();
+    let place = match shape {
+        [_, cols] => format!("row {}, column {}", p / cols, p % cols),
+        _ => format!("component {p}"),
+    };
+    Err(crate::errors::SomkitError::new_err(format!(
+        "{name}: the value {original:e} at {place} is not a finite float32 (beyond \
+         ±3.4e38, the range in which somkit computes); scale the data down"
+    )))
 }
 
 /// A read borrow of an array, failing cleanly when Rust code is writing to it.

@@ -14,7 +14,9 @@ use std::sync::Mutex;
 
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
-use pyo3::{PyErr, PyResult};
+use pyo3::prelude::*;
+use pyo3::PyErr;
+use rayon::prelude::*;
 
 create_exception!(
     somkit,
@@ -81,4 +83,25 @@ pub fn guard<T>(body: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
             )))
         }
     }
+}
+
+/// Panics inside the guard, on this thread or (with `in_worker`) on a worker thread of the
+/// parallel pool: the tests check that the panic arrives as a `SomkitError`.
+#[pyfunction]
+#[pyo3(signature = (in_worker = false))]
+pub fn _panic(py: Python<'_>, in_worker: bool) -> PyResult<()> {
+    guard(|| {
+        py.detach(|| {
+            if in_worker {
+                (0..4).into_par_iter().for_each(|i| {
+                    if i == 3 {
+                        panic!("a panic on a worker thread");
+                    }
+                });
+            } else {
+                panic!("a panic on the calling thread");
+            }
+        });
+        Ok(())
+    })
 }

@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use somkit::{Grid, Topology};
 
 use crate::config;
-use crate::errors::som_error;
+use crate::errors::{guard, som_error};
 
 /// The constructor arguments of a grid: rows, cols, topology, toroidal.
 type GridArgs = (usize, usize, &'static str, bool);
@@ -41,17 +41,21 @@ impl PyGrid {
     #[new]
     #[pyo3(signature = (rows, cols, topology = "rectangular", toroidal = false))]
     fn new(rows: usize, cols: usize, topology: &str, toroidal: bool) -> PyResult<Self> {
-        let t = config::topology(topology)?;
-        Ok(PyGrid {
-            inner: Grid::new(rows, cols, t, toroidal).map_err(som_error)?,
+        guard(|| {
+            let t = config::topology(topology)?;
+            Ok(PyGrid {
+                inner: Grid::new(rows, cols, t, toroidal).map_err(som_error)?,
+            })
         })
     }
 
     /// A one-dimensional map (a chain) of `units` units.
     #[staticmethod]
     fn line(units: usize) -> PyResult<Self> {
-        Ok(PyGrid {
-            inner: Grid::line(units).map_err(som_error)?,
+        guard(|| {
+            Ok(PyGrid {
+                inner: Grid::line(units).map_err(som_error)?,
+            })
         })
     }
 
@@ -115,46 +119,56 @@ impl PyGrid {
 
     /// Every unit's position in the plane, a `units × 2` float64 array of (x, y).
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let flat: Vec<f64> = (0..self.inner.len())
-            .flat_map(|k| {
-                let (x, y) = self.inner.position(k);
-                [x, y]
-            })
-            .collect();
-        PyArray1::from_vec(py, flat).reshape([self.inner.len(), 2])
+        guard(|| {
+            let flat: Vec<f64> = (0..self.inner.len())
+                .flat_map(|k| {
+                    let (x, y) = self.inner.position(k);
+                    [x, y]
+                })
+                .collect();
+            PyArray1::from_vec(py, flat).reshape([self.inner.len(), 2])
+        })
     }
 
     /// Grid distance between two units (wrapping on toroidal grids).
     fn distance(&self, a: usize, b: usize) -> PyResult<f64> {
-        self.check_unit(a)?;
-        self.check_unit(b)?;
-        Ok(self.inner.distance(a, b))
+        guard(|| {
+            self.check_unit(a)?;
+            self.check_unit(b)?;
+            Ok(self.inner.distance(a, b))
+        })
     }
 
     /// Whether two distinct units are grid neighbours.
     fn are_neighbours(&self, a: usize, b: usize) -> PyResult<bool> {
-        self.check_unit(a)?;
-        self.check_unit(b)?;
-        Ok(self.inner.are_neighbours(a, b))
+        guard(|| {
+            self.check_unit(a)?;
+            self.check_unit(b)?;
+            Ok(self.inner.are_neighbours(a, b))
+        })
     }
 
     /// The neighbours of a unit, in increasing order.
     fn neighbours(&self, unit: usize) -> PyResult<Vec<usize>> {
-        self.check_unit(unit)?;
-        Ok(self.inner.neighbours(unit))
+        guard(|| {
+            self.check_unit(unit)?;
+            Ok(self.inner.neighbours(unit))
+        })
     }
 
     /// How many neighbours every unit has (8 inside a rectangular grid, 6 hexagonal).
-    fn neighbour_counts<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
-        let counts: Vec<i64> = (0..self.inner.len())
-            .map(|k| self.inner.neighbours(k).len() as i64)
-            .collect();
-        PyArray1::from_vec(py, counts)
+    fn neighbour_counts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<i64>>> {
+        guard(|| {
+            let counts: Vec<i64> = (0..self.inner.len())
+                .map(|k| self.inner.neighbours(k).len() as i64)
+                .collect();
+            Ok(PyArray1::from_vec(py, counts))
+        })
     }
 
     /// The largest distance between two units.
-    fn diameter(&self) -> f64 {
-        self.inner.diameter()
+    fn diameter(&self) -> PyResult<f64> {
+        guard(|| Ok(self.inner.diameter()))
     }
 
     /// Pickling rebuilds the grid from its parameters.

@@ -29,6 +29,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<report::PyTrainReport>()?;
     m.add("SomkitError", m.py().get_type::<errors::SomkitError>())?;
     errors::install_panic_hook();
+    m.add_function(wrap_pyfunction!(errors::_panic, m)?)?;
     assign::register(m)?;
     costs::register(m)?;
     Ok(())

@@ -11,7 +11,7 @@ use somkit::{EpochReport, Observer, Record, Samples, Som, TrainConfig, VectorDis
 
 use crate::arrays::{read_f32, values};
 use crate::config;
-use crate::errors::som_error;
+use crate::errors::{guard, som_error, SomkitError};
 use crate::grid::PyGrid;
 use crate::report::{PyQuality, PyTrainReport};
 
@@ -43,6 +43,23 @@ fn samples(values: &[f32], dim: usize, allow_missing: bool) -> somkit::Result<Sa
         Samples::with_missing(values, dim)
     } else {
         Samples::new(values, dim)
+    }
+}
+
+/// Refuses a sample with an infinite component, or a NaN unless `allow_missing`.
+fn check_sample(x: &[f32], allow_missing: bool) -> PyResult<()> {
+    let bad = x
+        .iter()
+        .position(|v| v.is_infinite() || (v.is_nan() && !allow_missing));
+    match bad {
+        None => Ok(()),
+        Some(c) if x[c].is_nan() => Err(SomkitError::new_err(format!(
+            "x has a missing value (NaN) at component {c}; pass allow_missing=True to skip \
+             missing components"
+        ))),
+        Some(c) => Err(SomkitError::new_err(format!(
+            "x has an infinite value at component {c}"
+        ))),
     }
 }
 
@@ -112,16 +129,18 @@ impl PySom {
     #[new]
     #[pyo3(signature = (grid, codebook, distance = "euclidean"))]
     fn new(grid: &PyGrid, codebook: &Bound<'_, PyAny>, distance: &str) -> PyResult<Self> {
-        let cb = read_f32(codebook, "codebook", 2, "units × dim")?;
-        let (units, dim) = rows_cols(cb.shape());
-        if units != grid.inner.len() {
-            return Err(PyValueError::new_err(format!(
-                "codebook has {units} rows but the grid has {} units",
-                grid.inner.len()
-            )));
-        }
-        let som = Som::new(grid.inner, dim, values(&cb).to_vec()).map_err(som_error)?;
-        Ok(Self::wrap(som.with_distance(config::distance(distance)?)))
+        guard(|| {
+            let cb = read_f32(codebook, "codebook", 2, "units × dim")?;
+            let (units, dim) = rows_cols(cb.shape());
+            if units != grid.inner.len() {
+                return Err(PyValueError::new_err(format!(
+                    "codebook has {units} rows but the grid has {} units",
+                    grid.inner.len()
+                )));
+            }
+            let som = Som::new(grid.inner, dim, values(&cb).to_vec()).map_err(som_error)?;
+            Ok(Self::wrap(som.with_distance(config::distance(distance)?)))
+        })
     }
 
     /// A map on `grid` initialised from `data`.
@@ -141,53 +160,61 @@ impl PySom {
         distance: &str,
         allow_missing: bool,
     ) -> PyResult<Self> {
-        let init = match init {
-            Some(obj) => config::init(obj)?,
-            None => somkit::Init::Pca,
-        };
-        let distance = config::distance(distance)?;
-        let arr = read_f32(data, "data", 2, "samples × features")?;
-        let (_, dim) = rows_cols(arr.shape());
-        let x = values(&arr);
-        let g = grid.inner;
-        let som = py
-            .detach(|| {
-                let data = samples(x, dim, allow_missing)?;
-                Som::initialised(g, &data, &init, seed)
-            })
-            .map_err(som_error)?;
-        Ok(Self::wrap(som.with_distance(distance)))
+        guard(|| {
+            let init = match init {
+                Some(obj) => config::init(obj)?,
+                None => somkit::Init::Pca,
+            };
+            let distance = config::distance(distance)?;
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let g = grid.inner;
+            let som = py
+                .detach(|| {
+                    let data = samples(x, dim, allow_missing)?;
+                    Som::initialised(g, &data, &init, seed)
+                })
+                .map_err(som_error)?;
+            Ok(Self::wrap(som.with_distance(distance)))
+        })
     }
 
     /// Reads a map saved with `save` (or by the somkit library and command line).
     #[staticmethod]
     fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
-        let som = py.detach(|| Som::load(&path)).map_err(som_error)?;
-        Ok(Self::wrap(som))
+        guard(|| {
+            let som = py.detach(|| Som::load(&path)).map_err(som_error)?;
+            Ok(Self::wrap(som))
+        })
     }
 
     /// Reads a map from the bytes of `to_bytes`.
     #[staticmethod]
     fn from_bytes(data: &[u8]) -> PyResult<Self> {
-        Ok(Self::wrap(Som::from_bytes(data).map_err(som_error)?))
+        guard(|| Ok(Self::wrap(Som::from_bytes(data).map_err(som_error)?)))
     }
 
     /// Writes the map (grid, distance, codebook bit for bit, label votes) to `path`.
     fn save(&self, py: Python<'_>, path: std::path::PathBuf) -> PyResult<()> {
-        let som = &self.inner;
-        py.detach(|| som.save(&path)).map_err(som_error)
+        guard(|| {
+            let som = &self.inner;
+            py.detach(|| som.save(&path)).map_err(som_error)
+        })
     }
 
     /// The map in the versioned, checksummed model format.
-    fn to_bytes<'py>(&self, py: Python<'py>) -> Bound<'py, PyBytes> {
-        PyBytes::new(py, &self.inner.to_bytes())
+    fn to_bytes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
+        guard(|| Ok(PyBytes::new(py, &self.inner.to_bytes())))
     }
 
     /// Pickling goes through the model format.
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let from_bytes = py.get_type::<PySom>().getattr("from_bytes")?;
-        let args = PyTuple::new(py, [self.to_bytes(py)])?;
-        PyTuple::new(py, [from_bytes, args.into_any()])
+        guard(|| {
+            let from_bytes = py.get_type::<PySom>().getattr("from_bytes")?;
+            let args = PyTuple::new(py, [self.to_bytes(py)?])?;
+            PyTuple::new(py, [from_bytes, args.into_any()])
+        })
     }
 
     /// An independent copy of the map.
@@ -232,51 +259,59 @@ impl PySom {
 
     #[setter]
     fn set_distance(&mut self, name: &str) -> PyResult<()> {
-        let d = config::distance(name)?;
-        self.inner = self.with_distance_of(d);
-        Ok(())
+        guard(|| {
+            let d = config::distance(name)?;
+            self.inner = self.with_distance_of(d);
+            Ok(())
+        })
     }
 
     /// A copy of the codebook, a `units × dim` float32 array. Assign a new array of the
     /// same shape to replace it (label votes are kept).
     #[getter]
     fn get_codebook<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f32>>> {
-        PyArray1::from_slice(py, self.inner.codebook())
-            .reshape([self.inner.units(), self.inner.dim()])
+        guard(|| {
+            PyArray1::from_slice(py, self.inner.codebook())
+                .reshape([self.inner.units(), self.inner.dim()])
+        })
     }
 
     #[setter]
     fn set_codebook(&mut self, codebook: &Bound<'_, PyAny>) -> PyResult<()> {
-        let cb = read_f32(codebook, "codebook", 2, "units × dim")?;
-        let shape = rows_cols(cb.shape());
-        if shape != (self.inner.units(), self.inner.dim()) {
-            return Err(PyValueError::new_err(format!(
-                "codebook must have shape ({}, {}), got ({}, {})",
-                self.inner.units(),
-                self.inner.dim(),
-                shape.0,
-                shape.1
-            )));
-        }
-        let mut som = Som::new(*self.inner.grid(), self.inner.dim(), values(&cb).to_vec())
-            .map_err(som_error)?
-            .with_distance(self.inner.distance());
-        if let Some(labels) = self.inner.labels() {
-            som.set_labels(labels.clone()).map_err(som_error)?;
-        }
-        self.inner = som;
-        Ok(())
+        guard(|| {
+            let cb = read_f32(codebook, "codebook", 2, "units × dim")?;
+            let shape = rows_cols(cb.shape());
+            if shape != (self.inner.units(), self.inner.dim()) {
+                return Err(PyValueError::new_err(format!(
+                    "codebook must have shape ({}, {}), got ({}, {})",
+                    self.inner.units(),
+                    self.inner.dim(),
+                    shape.0,
+                    shape.1
+                )));
+            }
+            let mut som = Som::new(*self.inner.grid(), self.inner.dim(), values(&cb).to_vec())
+                .map_err(som_error)?
+                .with_distance(self.inner.distance());
+            if let Some(labels) = self.inner.labels() {
+                som.set_labels(labels.clone()).map_err(som_error)?;
+            }
+            self.inner = som;
+            Ok(())
+        })
     }
 
     /// The codebook vector of one unit (a copy).
     fn weights<'py>(&self, py: Python<'py>, unit: usize) -> PyResult<Bound<'py, PyArray1<f32>>> {
-        if unit >= self.inner.units() {
-            return Err(PyIndexError::new_err(format!(
-                "unit {unit} is out of range for a map of {} units",
-                self.inner.units()
-            )));
-        }
-        Ok(PyArray1::from_slice(py, self.inner.weights(unit)))
+        guard(|| {
+            if unit >= self.inner.units() {
+                return Err(PyIndexError::new_err(format!(
+                    "unit {unit} is out of range for a map of {} units",
+                    self.inner.units()
+                )));
+            }
+            Ok(PyArray1::from_slice(py, self.inner.weights(unit)))
+        })
     }
 
     /// Trains the map on `data` (an `N × dim` array).
@@ -317,42 +352,51 @@ impl PySom {
         start_epoch: Option<usize>,
         stop_epoch: Option<usize>,
     ) -> PyResult<PyTrainReport> {
-        let base = match config::mode(mode)? {
-            somkit::Mode::Online => TrainConfig::online(epochs),
-            somkit::Mode::Batch => TrainConfig::batch(epochs),
-        };
-        let options = Options {
-            learning_rate,
-            radius,
-            neighbourhood,
-            cutoff,
-            time_unit,
-        };
-        let cfg = options
-            .apply(base)?
-            .order(config::order(order)?)
-            .seed(seed)
-            .record(Record {
-                quality: record_quality,
-                distortion: record_distortion,
-            });
-        let trainer = cfg.check(self.inner.grid()).map_err(som_error)?;
-        let range = start_epoch.unwrap_or(0)..stop_epoch.unwrap_or(epochs);
-        let arr = read_f32(data, "data", 2, "samples × features")?;
-        let (_, dim) = rows_cols(arr.shape());
-        let x = values(&arr);
-        let som = &mut self.inner;
-        let mut interrupt = Interrupt::default();
-        let report = py
-            .detach(|| {
-                let data = samples(x, dim, allow_missing)?;
-                trainer.train_epochs(som, &data, range, &mut interrupt)
-            })
-            .map_err(som_error)?;
-        if let Some(e) = interrupt.error {
-            return Err(e);
-        }
-        Ok(report.into())
+        guard(|| {
+            let base = match config::mode(mode)? {
+                somkit::Mode::Online => TrainConfig::online(epochs),
+                somkit::Mode::Batch => TrainConfig::batch(epochs),
+            };
+            let options = Options {
+                learning_rate,
+                radius,
+                neighbourhood,
+                cutoff,
+                time_unit,
+            };
+            let cfg = options
+                .apply(base)?
+                .order(config::order(order)?)
+                .seed(seed)
+                .record(Record {
+                    quality: record_quality,
+                    distortion: record_distortion,
+                });
+            let trainer = cfg.check(self.inner.grid()).map_err(som_error)?;
+            let range = start_epoch.unwrap_or(0)..stop_epoch.unwrap_or(epochs);
+            if range.start > range.end {
+                return Err(PyValueError::new_err(format!(
+                    "start_epoch {} is after stop_epoch {} (which defaults to epochs): the epochs trained run from \
+                     start_epoch (included) to stop_epoch (excluded)",
+                    range.start, range.end
+                )));
+            }
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let som = &mut self.inner;
+            let mut interrupt = Interrupt::default();
+            let report = py
+                .detach(|| {
+                    let data = samples(x, dim, allow_missing)?;
+                    trainer.train_epochs(som, &data, range, &mut interrupt)
+                })
+                .map_err(som_error)?;
+            if let Some(e) = interrupt.error {
+                return Err(e);
+            }
+            Ok(report.into())
+        })
     }
 
     /// Online training over an explicit sequence of sample indices: sample
@@ -379,44 +423,46 @@ impl PySom {
         time_unit: &str,
         allow_missing: bool,
     ) -> PyResult<PyTrainReport> {
-        let options = Options {
-            learning_rate,
-            radius,
-            neighbourhood,
-            cutoff,
-            time_unit: Some(time_unit),
-        };
-        let trainer = options
-            .apply(TrainConfig::online(1))?
-            .check(self.inner.grid())
-            .map_err(som_error)?;
-        let idx = crate::arrays::contiguous::<i64>(
-            presentations,
-            "presentations",
-            1,
-            "one sample index per step",
-            crate::arrays::Accept::Integer,
-        )?;
-        let idx = crate::arrays::readonly(idx, "presentations")?;
-        let order: Vec<usize> = values(&idx)
-            .iter()
-            .map(|&i| {
-                usize::try_from(i).map_err(|_| {
-                    PyValueError::new_err(format!("presentation index {i} is negative"))
+        guard(|| {
+            let options = Options {
+                learning_rate,
+                radius,
+                neighbourhood,
+                cutoff,
+                time_unit: Some(time_unit),
+            };
+            let trainer = options
+                .apply(TrainConfig::online(1))?
+                .check(self.inner.grid())
+                .map_err(som_error)?;
+            let idx = crate::arrays::contiguous::<i64>(
+                presentations,
+                "presentations",
+                1,
+                "one sample index per step",
+                crate::arrays::Accept::Integer,
+            )?;
+            let idx = crate::arrays::readonly(idx, "presentations")?;
+            let order: Vec<usize> = values(&idx)
+                .iter()
+                .map(|&i| {
+                    usize::try_from(i).map_err(|_| {
+                        PyValueError::new_err(format!("presentation index {i} is negative"))
+                    })
                 })
-            })
-            .collect::<PyResult<_>>()?;
-        let arr = read_f32(data, "data", 2, "samples × features")?;
-        let (_, dim) = rows_cols(arr.shape());
-        let x = values(&arr);
-        let som = &mut self.inner;
-        let report = py
-            .detach(|| {
-                let data = samples(x, dim, allow_missing)?;
-                trainer.train_presentations(som, &data, &order, &mut ())
-            })
-            .map_err(som_error)?;
-        Ok(report.into())
+                .collect::<PyResult<_>>()?;
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let som = &mut self.inner;
+            let report = py
+                .detach(|| {
+                    let data = samples(x, dim, allow_missing)?;
+                    trainer.train_presentations(som, &data, &order, &mut ())
+                })
+                .map_err(som_error)?;
+            Ok(report.into())
+        })
     }
 
     /// Best-matching unit and distance of every sample: `(units, distances)`, an int64
@@ -428,58 +474,73 @@ impl PySom {
         data: &Bound<'py, PyAny>,
         allow_missing: bool,
     ) -> PyResult<UnitsAndDistances<'py>> {
-        let arr = read_f32(data, "data", 2, "samples × features")?;
-        let (_, dim) = rows_cols(arr.shape());
-        let x = values(&arr);
-        let som = &self.inner;
-        let bmus = py
-            .detach(|| som.bmus(&samples(x, dim, allow_missing)?))
-            .map_err(som_error)?;
-        let units: Vec<i64> = bmus.iter().map(|b| b.unit as i64).collect();
-        let dist: Vec<f64> = bmus.iter().map(|b| b.distance).collect();
-        Ok((PyArray1::from_vec(py, units), PyArray1::from_vec(py, dist)))
+        guard(|| {
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let som = &self.inner;
+            let bmus = py
+                .detach(|| som.bmus(&samples(x, dim, allow_missing)?))
+                .map_err(som_error)?;
+            let units: Vec<i64> = bmus.iter().map(|b| b.unit as i64).collect();
+            let dist: Vec<f64> = bmus.iter().map(|b| b.distance).collect();
+            Ok((PyArray1::from_vec(py, units), PyArray1::from_vec(py, dist)))
+        })
     }
 
-    /// Best-matching unit of one sample (a vector of length dim; NaN components count as
-    /// missing): `(unit, distance)`.
-    fn bmu(&self, py: Python<'_>, x: &Bound<'_, PyAny>) -> PyResult<(usize, f64)> {
-        let arr = read_f32(x, "x", 1, "one sample")?;
-        let v = values(&arr);
-        let som = &self.inner;
-        let b = if v.len() * som.units() >= PARALLEL_DISTANCES {
-            py.detach(|| som.bmu(v))
-        } else {
-            som.bmu(v)
-        }
-        .map_err(som_error)?;
-        Ok((b.unit, b.distance))
+    /// Best-matching unit of one sample (a vector of length dim): `(unit, distance)`. A NaN
+    /// is an error unless `allow_missing=True`, which skips missing components (as `bmus`).
+    #[pyo3(signature = (x, allow_missing = false))]
+    fn bmu(
+        &self,
+        py: Python<'_>,
+        x: &Bound<'_, PyAny>,
+        allow_missing: bool,
+    ) -> PyResult<(usize, f64)> {
+        guard(|| {
+            let arr = read_f32(x, "x", 1, "one sample")?;
+            let v = values(&arr);
+            check_sample(v, allow_missing)?;
+            let som = &self.inner;
+            let b = if v.len() * som.units() >= PARALLEL_DISTANCES {
+                py.detach(|| som.bmu(v))
+            } else {
+                som.bmu(v)
+            }
+            .map_err(som_error)?;
+            Ok((b.unit, b.distance))
+        })
     }
 
     /// Distance from one sample to every unit's codebook vector (float64, length units),
-    /// measured with the map's distance.
+    /// measured with the map's distance. The sample must be complete: a NaN is an error
+    /// (`bmu(x, allow_missing=True)` skips missing components).
     fn distances<'py>(
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let arr = read_f32(x, "x", 1, "one sample")?;
-        let v = values(&arr);
-        let som = &self.inner;
-        if v.len() != som.dim() {
-            return Err(PyValueError::new_err(format!(
-                "x has {} components, the map's dimension is {}",
-                v.len(),
-                som.dim()
-            )));
-        }
-        let metric = som.distance();
-        let one = |k: usize| metric.distance(v, som.weights(k));
-        let out: Vec<f64> = if v.len() * som.units() >= PARALLEL_DISTANCES {
-            py.detach(|| (0..som.units()).into_par_iter().map(one).collect())
-        } else {
-            (0..som.units()).map(one).collect()
-        };
-        Ok(PyArray1::from_vec(py, out))
+        guard(|| {
+            let arr = read_f32(x, "x", 1, "one sample")?;
+            let v = values(&arr);
+            let som = &self.inner;
+            if v.len() != som.dim() {
+                return Err(PyValueError::new_err(format!(
+                    "x has {} components, the map's dimension is {}",
+                    v.len(),
+                    som.dim()
+                )));
+            }
+            check_sample(v, false)?;
+            let metric = som.distance();
+            let one = |k: usize| metric.distance(v, som.weights(k));
+            let out: Vec<f64> = if v.len() * som.units() >= PARALLEL_DISTANCES {
+                py.detach(|| (0..som.units()).into_par_iter().map(one).collect())
+            } else {
+                (0..som.units()).map(one).collect()
+            };
+            Ok(PyArray1::from_vec(py, out))
+        })
     }
 
     /// How many samples each unit wins (the activation response), uint64 of length units.
@@ -490,22 +551,26 @@ impl PySom {
         data: &Bound<'py, PyAny>,
         allow_missing: bool,
     ) -> PyResult<Bound<'py, PyArray1<u64>>> {
-        let arr = read_f32(data, "data", 2, "samples × features")?;
-        let (_, dim) = rows_cols(arr.shape());
-        let x = values(&arr);
-        let som = &self.inner;
-        let hits = py
-            .detach(|| som.hit_map(&samples(x, dim, allow_missing)?))
-            .map_err(som_error)?;
-        Ok(PyArray1::from_vec(py, hits))
+        guard(|| {
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let som = &self.inner;
+            let hits = py
+                .detach(|| som.hit_map(&samples(x, dim, allow_missing)?))
+                .map_err(som_error)?;
+            Ok(PyArray1::from_vec(py, hits))
+        })
     }
 
     /// The U-matrix: every unit's mean distance (the map's distance) to its grid
     /// neighbours, float64 of length units.
-    fn u_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let som = &self.inner;
-        let u = py.detach(|| som.u_matrix());
-        PyArray1::from_vec(py, u)
+    fn u_matrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        guard(|| {
+            let som = &self.inner;
+            let u = py.detach(|| som.u_matrix());
+            Ok(PyArray1::from_vec(py, u))
+        })
     }
 
     /// Component plane `feature`: that component of every unit (float32, length units).
@@ -514,8 +579,10 @@ impl PySom {
         py: Python<'py>,
         feature: usize,
     ) -> PyResult<Bound<'py, PyArray1<f32>>> {
-        let plane = self.inner.component_plane(feature).map_err(som_error)?;
-        Ok(PyArray1::from_vec(py, plane))
+        guard(|| {
+            let plane = self.inner.component_plane(feature).map_err(som_error)?;
+            Ok(PyArray1::from_vec(py, plane))
+        })
     }
 
     /// Quantization error, topographic error and loss on `data`.
@@ -526,14 +593,16 @@ impl PySom {
         data: &Bound<'_, PyAny>,
         allow_missing: bool,
     ) -> PyResult<PyQuality> {
-        let arr = read_f32(data, "data", 2, "samples × features")?;
-        let (_, dim) = rows_cols(arr.shape());
-        let x = values(&arr);
-        let som = &self.inner;
-        let q = py
-            .detach(|| som.quality(&samples(x, dim, allow_missing)?))
-            .map_err(som_error)?;
-        Ok(q.into())
+        guard(|| {
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let som = &self.inner;
+            let q = py
+                .detach(|| som.quality(&samples(x, dim, allow_missing)?))
+                .map_err(som_error)?;
+            Ok(q.into())
+        })
     }
 
     /// Mean distance between each sample and its best-matching unit.
@@ -569,13 +638,15 @@ impl PySom {
         cutoff: Option<f64>,
         allow_missing: bool,
     ) -> PyResult<f64> {
-        let h = config::neighbourhood(neighbourhood, cutoff)?;
-        let arr = read_f32(data, "data", 2, "samples × features")?;
-        let (_, dim) = rows_cols(arr.shape());
-        let x = values(&arr);
-        let som = &self.inner;
-        py.detach(|| som.distortion(&samples(x, dim, allow_missing)?, &h, sigma))
-            .map_err(som_error)
+        guard(|| {
+            let h = config::neighbourhood(neighbourhood, cutoff)?;
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let som = &self.inner;
+            py.detach(|| som.distortion(&samples(x, dim, allow_missing)?, &h, sigma))
+                .map_err(som_error)
+        })
     }
 
     /// Counts, for every unit, the labels of the samples it wins and keeps the votes in
@@ -588,16 +659,18 @@ impl PySom {
         labels: &Bound<'_, PyAny>,
         allow_missing: bool,
     ) -> PyResult<()> {
-        let labels: Vec<String> = labels
-            .try_iter()?
-            .map(|l| l.and_then(|l| Ok(l.str()?.to_string())))
-            .collect::<PyResult<_>>()?;
-        let arr = read_f32(data, "data", 2, "samples × features")?;
-        let (_, dim) = rows_cols(arr.shape());
-        let x = values(&arr);
-        let som = &mut self.inner;
-        py.detach(|| som.vote_labels(&samples(x, dim, allow_missing)?, &labels))
-            .map_err(som_error)
+        guard(|| {
+            let labels: Vec<String> = labels
+                .try_iter()?
+                .map(|l| l.and_then(|l| Ok(l.str()?.to_string())))
+                .collect::<PyResult<_>>()?;
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let som = &mut self.inner;
+            py.detach(|| som.vote_labels(&samples(x, dim, allow_missing)?, &labels))
+                .map_err(som_error)
+        })
     }
 
     /// The class of every sample: its best-matching unit's majority label, or the nearest
@@ -609,25 +682,29 @@ impl PySom {
         data: &Bound<'_, PyAny>,
         allow_missing: bool,
     ) -> PyResult<Vec<String>> {
-        let arr = read_f32(data, "data", 2, "samples × features")?;
-        let (_, dim) = rows_cols(arr.shape());
-        let x = values(&arr);
-        let som = &self.inner;
-        py.detach(|| som.classify(&samples(x, dim, allow_missing)?))
-            .map_err(som_error)
+        guard(|| {
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let som = &self.inner;
+            py.detach(|| som.classify(&samples(x, dim, allow_missing)?))
+                .map_err(som_error)
+        })
     }
 
     /// The label votes: `(classes, counts)` with `counts` a `units × classes` uint64
     /// array, or None before `vote_labels`.
     #[getter]
     fn label_votes<'py>(&self, py: Python<'py>) -> PyResult<Option<ClassesAndCounts<'py>>> {
-        let Some(votes) = self.inner.labels() else {
-            return Ok(None);
-        };
-        let classes = votes.classes().to_vec();
-        let counts =
-            PyArray1::from_slice(py, votes.counts()).reshape([votes.units(), classes.len()])?;
-        Ok(Some((classes, counts)))
+        guard(|| {
+            let Some(votes) = self.inner.labels() else {
+                return Ok(None);
+            };
+            let classes = votes.classes().to_vec();
+            let counts =
+                PyArray1::from_slice(py, votes.counts()).reshape([votes.units(), classes.len()])?;
+            Ok(Some((classes, counts)))
+        })
     }
 
     fn __repr__(&self) -> String {

@@ -120,8 +120,6 @@ def test_minisom_errors():
         MiniSom(3, 3, 2, decay_function="fast")
     with pytest.raises(ValueError, match="Distances available"):
         MiniSom(3, 3, 2, activation_distance="hamming")
-    with pytest.raises(TypeError, match="callable"):
-        MiniSom(3, 3, 2, decay_function=lambda lr, t, T: lr)
     som = MiniSom(3, 3, 2)
     with pytest.raises(ValueError, match="Received 3 features, expected 2."):
         som.train([[1.0, 2.0, 3.0]], 10)
@@ -131,12 +129,10 @@ def test_minisom_errors():
         som.labels_map([[1.0, 2.0]], ["a", "b"])
     with pytest.raises(ValueError, match="scaling"):
         som.distance_map(scaling="max")
-    with pytest.raises(NotImplementedError):
-        som.train([[1.0, 2.0]], 5, fixed_points={0: (0, 0)})
+    with pytest.raises(ValueError, match="out of boundaries"):
+        som.train([[1.0, 2.0]], 5, fixed_points={0: (3, 0)})
     with pytest.raises(TypeError):
         som.train(np.array([[1 + 1j, 2]]), 5)
-    with pytest.raises(ValueError, match="read-only"):
-        som.get_weights()[0, 0, 0] = 1.0
 
 
 def test_assign_shapes():

@@ -127,7 +127,7 @@ def test_missing_values(uniform32):
     som.train(x, 2, mode="batch", allow_missing=True)
     assert np.isfinite(som.codebook).all()
     assert som.hit_map(x, allow_missing=True).sum() == len(x)
-    assert 0 <= som.bmu(x[0])[0] < 25  # single samples accept NaN as missing
+    assert 0 <= som.bmu(x[0], allow_missing=True)[0] < 25
 
 
 def test_labels_and_classification(iris_like):

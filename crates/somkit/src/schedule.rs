@@ -106,9 +106,24 @@ impl Schedule {
         } else {
             Err(SomError::param(
                 name,
-                format!("{self:?}"),
+                self,
                 "start values and time constants must be finite and > 0 (a linear end >= 0)",
             ))
+        }
+    }
+}
+
+/// The schedule in words, as error messages show it: `0.5`, `linear from 0.5 to 0.01`,
+/// `exponential from 2 with tau 10`, `inverse from 1 with tau 5`.
+impl std::fmt::Display for Schedule {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Schedule::Constant(v) => write!(f, "{v}"),
+            Schedule::Linear { start, end } => write!(f, "linear from {start} to {end}"),
+            Schedule::Exponential { start, tau } => {
+                write!(f, "exponential from {start} with tau {tau}")
+            }
+            Schedule::Inverse { start, tau } => write!(f, "inverse from {start} with tau {tau}"),
         }
     }
 }
@@ -124,6 +139,22 @@ mod tests {
         let e = Schedule::exponential(2.0, 10.0);
         assert!((e.value(10, 100) - 2.0 / std::f64::consts::E).abs() < 1e-12);
         assert_eq!(Schedule::inverse(1.0, 5.0).value(5, 10), 0.5);
+    }
+
+    #[test]
+    fn messages_show_the_schedule_in_words() {
+        let e = Schedule::inverse(0.0, 5.0)
+            .check("radius (sigma)")
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid parameter radius (sigma) = inverse from 0 with tau 5: start values and \
+             time constants must be finite and > 0 (a linear end >= 0)"
+        );
+        assert_eq!(
+            Schedule::linear(0.5, 0.01).to_string(),
+            "linear from 0.5 to 0.01"
+        );
     }
 
     #[test]

@@ -17,6 +17,7 @@ robots); the cost is the total straight-line distance.
 from __future__ import annotations
 
 import builtins
+import numbers
 from dataclasses import dataclass
 from typing import Optional, Sequence, Tuple
 
@@ -185,8 +186,9 @@ def som(
     (0.05), ``g0`` (10), ``radius`` neighbourhood cut-off (0.1), ``eta`` snapping factor
     (0.1), ``epsilon`` convergence threshold (1e-6), ``max_epochs`` (1000; with
     ``converge=False`` exactly that many epochs run), ``scaling`` "unit_box" (default: distances in
-    units of the larger side of the bounding box) or "raw". ``preset="report"`` starts
-    from the course report's setting instead. ``seed`` fixes the presentation order.
+    units of the larger side of the bounding box) or "raw". ``preset`` is "paper" (the
+    default, as the command line's ``--preset paper``) or "report", the course report's
+    setting. ``seed`` fixes the presentation order.
     """
     d = _native.assign_som(robots, targets, _demands(demands), preset=preset, beta=beta,
                            alpha=alpha, g0=g0, radius=radius, eta=eta, epsilon=epsilon,
@@ -264,6 +266,23 @@ def arrangement_count(robots: int, targets: int) -> Optional[int]:
 
 
 def _demands(demands):
+    """Demands as Python ints: whole, non-negative numbers (2 and 2.0 and numpy integers
+    are accepted; 1.5, -1 and True are refused rather than rounded)."""
     if demands is None:
         return None
-    return [builtins.int(n) for n in demands]
+    out = []
+    for j, n in builtins.enumerate(demands):
+        if isinstance(n, (bool, np.bool_)):
+            raise TypeError(f"demands[{j}] = {n!r} is a bool; give a whole number of robots")
+        if isinstance(n, numbers.Integral):
+            whole = builtins.int(n)
+        elif isinstance(n, numbers.Real):
+            if not float(n).is_integer():
+                raise ValueError(f"demands[{j}] = {n!r} is not a whole number of robots")
+            whole = builtins.int(n)
+        else:
+            raise TypeError(f"demands[{j}] = {n!r} is not a number")
+        if whole < 0:
+            raise ValueError(f"demands[{j}] = {whole} is negative")
+        out.append(whole)
+    return out

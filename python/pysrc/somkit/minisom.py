@@ -1,86 +1,113 @@
 """A drop-in replacement for ``minisom.MiniSom`` (version 2.3.6) on somkit's native core.
 
 ``from somkit import MiniSom`` instead of ``from minisom import MiniSom``: the constructor
-and the methods take the same arguments with the same defaults and return the same shapes.
-Everything random (the initial weights, ``random_weights_init``, the presentation order of
-``train(random_order=True)``) is drawn from ``numpy.random.RandomState(random_seed)``
-exactly as MiniSom draws it, so with the gaussian or mexican-hat neighbourhood the same
-seed gives the same map as MiniSom, up to float32 rounding.
+and the methods take the same arguments with the same defaults and return the same shapes,
+and MiniSom's private attributes and methods (``_weights``, ``_activation_map``,
+``_gaussian``, ``_asymptotic_decay``, ``_euclidean_distance``, ``_distance_from_weights``,
+…) exist too. Everything random (the initial weights, ``random_weights_init``, the
+presentation order of ``train(random_order=True)``) is drawn from
+``numpy.random.RandomState(random_seed)`` exactly as MiniSom draws it, so with the gaussian
+or mexican-hat neighbourhood the same seed gives the same map as MiniSom, up to float32
+rounding.
 
-Differences, all deliberate:
+How the weights stay in step: the native map holds them (float32). ``_weights`` and
+``get_weights()`` hand out a writable float64 array in MiniSom's ``x × y × input_len``
+layout, made on first access. While such an array is alive, every call first copies it
+into the native map (so writes to it, whole or in place, take effect) and every training
+step writes the result back into it; once no reference to it is left, it is dropped and
+the calls run at native speed again. Assigning ``som._weights = w`` copies ``w`` in.
 
-* The weights are float32 (MiniSom computes in float64). ``get_weights()`` returns a
-  read-only array; assign a new array (``som._weights = w``) to change them.
+Named decays, distances and neighbourhoods run natively. A Python callable for
+``decay_function``, ``sigma_decay_function``, ``activation_distance`` or
+``neighborhood_function``, or ``fixed_points``, runs MiniSom's own algorithm in numpy
+(slower), with MiniSom's results.
+
+Differences, all deliberate (python/README.md):
+
+* The weights are float32 in the native map; results agree with MiniSom to float32
+  precision.
 * ``activation_distance='chebyshev'`` is max |x − w| (MiniSom forgets the absolute value);
-  ``'cosine'`` is 1 − x·w/(‖x‖‖w‖), without MiniSom's 1e-8 in the denominator.
-* ``neighborhood_function='bubble'`` is 1 where the grid distance d ≤ σ (a disc;
-  MiniSom uses a strict square window |dx| < σ and |dy| < σ); ``'triangle'`` is
-  max(0, 1 − d/σ) (MiniSom multiplies two unnormalised 1-D triangles, (σ − |dx|)·(σ − |dy|),
-  whose peak σ² scales the learning rate). Both use the true grid distance on hexagonal
-  maps, where MiniSom uses the array indices.
+  ``'cosine'`` is 1 − x·w/(‖x‖‖w‖), 1 when a vector is zero, without MiniSom's 1e-8.
+* ``neighborhood_function='bubble'`` trains with 1 where the grid distance d ≤ σ (a disc;
+  MiniSom uses a strict square window |Δi| < σ and |Δj| < σ); ``'triangle'`` with
+  max(0, 1 − d/σ) (MiniSom multiplies two unnormalised 1-D triangles). ``neighborhood``
+  returns what training uses; ``_bubble`` and ``_triangle`` are MiniSom's functions.
 * Hexagonal maps: neighbours are the 6 units at distance 1 for every map size, in
   ``distance_map`` as in training (MiniSom's ``distance_map`` assumes one row parity and
   is wrong when ``y`` is even).
-* ``train(..., fixed_points=...)``, callable decay functions and callable distances are
-  not supported (``NotImplementedError`` / ``TypeError``); ``verbose=True`` prints the
-  final quantization error but no progress bar.
+* ``winner`` of a sample with NaN raises ``SomkitError`` (MiniSom returns (0, 0), the
+  argmin of all-NaN distances); ``activate`` gives all-NaN distances like MiniSom.
 """
 
 from __future__ import annotations
 
+import sys
 from collections import Counter, defaultdict
+from datetime import timedelta
+from sys import stdout
+from time import time
 from warnings import warn
 
 import numpy as np
 
-from ._native import Grid, Schedule, Som
+from . import _minisom_formulas as formulas
+from ._native import Grid, Schedule, Som, SomkitError
 
-__all__ = ["MiniSom"]
-
-_LR_DECAYS = ("inverse_decay_to_zero", "linear_decay_to_zero", "asymptotic_decay")
-_SIGMA_DECAYS = ("inverse_decay_to_one", "linear_decay_to_one", "asymptotic_decay")
-_NEIGHBOURHOODS = ("gaussian", "mexican_hat", "bubble", "triangle")
-_DISTANCES = ("euclidean", "cosine", "manhattan", "chebyshev")
+__all__ = ["MiniSom", "fast_norm"]
 
 
-def _build_iteration_indexes(data_len, num_iterations, random_generator=None,
-                             use_epochs=False):
-    """MiniSom's sample order: ``arange(num_iterations) % data_len`` (shuffled by the
-    generator when given) or, with ``use_epochs``, one shuffled ``arange(data_len)``
-    repeated ``num_iterations`` times."""
-    if use_epochs:
-        per_epoch = np.arange(data_len)
-        if random_generator is not None:
-            random_generator.shuffle(per_epoch)
-        return np.tile(per_epoch, num_iterations)
-    iterations = np.arange(num_iterations) % data_len
-    if random_generator is not None:
-        random_generator.shuffle(iterations)
+def fast_norm(x):
+    """The 2-norm of a 1-D numpy array."""
+    return np.sqrt(np.dot(x, x.T))
+
+
+def _build_iteration_indexes(data_len, num_iterations, verbose=False,
+                             random_generator=None, use_epochs=False):
+    """MiniSom's sample order (see ``MiniSom.train``); with ``verbose`` an iterator that
+    prints its progress."""
+    iterations = formulas.build_iteration_indexes(data_len, num_iterations,
+                                                  random_generator, use_epochs)
+    if verbose:
+        return _wrap_index__in_verbose(iterations)
     return iterations
 
 
-def _learning_rate_schedule(name, learning_rate, max_iter):
-    """MiniSom's learning-rate decay over ``max_iter`` steps as a somkit schedule."""
-    if name == "asymptotic_decay":
-        return Schedule.inverse(learning_rate, max_iter / 2)
-    if name == "inverse_decay_to_zero":
-        return Schedule.inverse(learning_rate, max_iter / 100)
-    return Schedule.linear(learning_rate, 0.0)
+def _wrap_index__in_verbose(iterations):
+    """Yields the values of ``iterations``, printing the progress on standard output."""
+    m = len(iterations)
+    digits = len(str(m))
+    progress = "\r [ {s:{d}} / {m} ] {s:3.0f}% - ? it/s".format(m=m, d=digits, s=0)
+    stdout.write(progress)
+    beginning = time()
+    for i, it in enumerate(iterations):
+        yield it
+        sec_left = ((m - i + 1) * (time() - beginning)) / (i + 1)
+        time_left = str(timedelta(seconds=sec_left))[:7]
+        progress = "\r [ {i:{d}} / {m} ]".format(i=i + 1, d=digits, m=m)
+        progress += " {p:3.0f}%".format(p=100 * (i + 1) / m)
+        progress += " - {time_left} left ".format(time_left=time_left)
+        stdout.write(progress)
 
 
-def _sigma_schedule(name, sigma, max_iter):
-    """MiniSom's σ decay over ``max_iter`` steps as a somkit schedule."""
-    if name == "asymptotic_decay":
-        return Schedule.inverse(sigma, max_iter / 2)
-    if name == "linear_decay_to_one":
-        return Schedule.linear(sigma, 1.0)
-    # inverse_decay_to_one: σ / (1 + t·(σ − 1)/T)
-    if sigma == 1:
-        return Schedule.constant(1.0)
-    if sigma < 1:
-        raise ValueError("inverse_decay_to_one needs sigma >= 1 (with sigma < 1 it grows "
-                         "without bound); use linear_decay_to_one")
-    return Schedule.inverse(sigma, max_iter / (sigma - 1))
+def _native_schedule(function, start, max_iter):
+    """The somkit schedule equal to one of MiniSom's decays over ``max_iter`` steps, or
+    None when the native core cannot express it (a callable, or σ < 1 decaying "to one",
+    which grows)."""
+    name = getattr(getattr(function, "__func__", None), "__name__", None)
+    if name == "_asymptotic_decay":
+        return Schedule.inverse(start, max_iter / 2)
+    if name == "_inverse_decay_to_zero":
+        return Schedule.inverse(start, max_iter / 100)
+    if name == "_linear_decay_to_zero":
+        return Schedule.linear(start, 0.0)
+    if name == "_linear_decay_to_one":
+        return Schedule.linear(start, 1.0)
+    if name == "_inverse_decay_to_one":
+        if start == 1:
+            return Schedule.constant(1.0)
+        if start > 1:
+            return Schedule.inverse(start, max_iter / (start - 1))
+    return None
 
 
 class MiniSom:
@@ -91,8 +118,10 @@ class MiniSom:
     ``sigma_decay_function`` and ``decay_function`` ('asymptotic_decay' by default:
     a / (1 + t / (T/2))); ``neighborhood_function`` is 'gaussian', 'mexican_hat',
     'bubble' or 'triangle'; ``topology`` 'rectangular' or 'hexagonal';
-    ``activation_distance`` 'euclidean', 'cosine', 'manhattan' or 'chebyshev'.
-    See the module documentation for the few deliberate differences.
+    ``activation_distance`` 'euclidean', 'cosine', 'manhattan' or 'chebyshev'. The
+    decays, the distance and the neighbourhood may also be Python callables (as in
+    MiniSom: ``f(value, t, max_iter)``, ``f(x, w)``, ``f(c, sigma)``). See the module
+    documentation for the few deliberate differences.
     """
 
     Y_HEX_CONV_FACTOR = (3.0 / 2.0) / np.sqrt(3)
@@ -102,6 +131,9 @@ class MiniSom:
                  neighborhood_function="gaussian", topology="rectangular",
                  activation_distance="euclidean", random_seed=None,
                  sigma_decay_function="asymptotic_decay"):
+        for name, value in (("x", x), ("y", y), ("input_len", input_len)):
+            if int(value) != value or value < 1:
+                raise ValueError(f"{name} must be a whole number >= 1, got {value!r}")
         if sigma > np.sqrt(x * x + y * y):
             warn("Warning: sigma might be too high for the dimension of the map.")
         self._random_generator = np.random.RandomState(random_seed)
@@ -126,45 +158,57 @@ class MiniSom:
         if topology == "hexagonal":
             self._xx[::-2] -= 0.5
             self._yy *= self.Y_HEX_CONV_FACTOR
+            if neighborhood_function in ("triangle",):
+                warn("triangle neighborhood function does not take in account hexagonal "
+                     "topology")
 
-        if callable(decay_function):
-            raise TypeError("somkit.MiniSom does not support callable decay functions; "
-                            "use one of: " + ", ".join(_LR_DECAYS))
-        if decay_function not in _LR_DECAYS:
-            msg = "%s not supported. Functions available: %s"
-            raise ValueError(msg % (decay_function, ", ".join(_LR_DECAYS)))
-        self._decay_function = decay_function
-
-        if sigma_decay_function not in _SIGMA_DECAYS:
-            msg = "%s not supported. Functions available: %s"
-            raise ValueError(msg % (sigma_decay_function, ", ".join(_SIGMA_DECAYS)))
-        self._sigma_decay_function = sigma_decay_function
-
-        if neighborhood_function not in _NEIGHBOURHOODS:
-            msg = "%s not supported. Functions available: %s"
-            raise ValueError(msg % (neighborhood_function, ", ".join(_NEIGHBOURHOODS)))
+        self._learning_rate_decay_function = self._choose(
+            decay_function, {"inverse_decay_to_zero": self._inverse_decay_to_zero,
+                             "linear_decay_to_zero": self._linear_decay_to_zero,
+                             "asymptotic_decay": self._asymptotic_decay},
+            "Functions")
+        self._sigma_decay_function = self._choose(
+            sigma_decay_function, {"inverse_decay_to_one": self._inverse_decay_to_one,
+                                   "linear_decay_to_one": self._linear_decay_to_one,
+                                   "asymptotic_decay": self._asymptotic_decay},
+            "Functions")
+        self.neighborhood = self._choose(
+            neighborhood_function, {"gaussian": self._gaussian,
+                                    "mexican_hat": self._mexican_hat,
+                                    "bubble": self._somkit_bubble,
+                                    "triangle": self._somkit_triangle},
+            "Functions")
         if neighborhood_function in ("triangle", "bubble") and (
                 divmod(sigma, 1)[1] != 0 or sigma < 1):
             warn("sigma should be an integer >=1 when triangle or bubble"
                  "are used as neighborhood function")
-        self._neighborhood_function = neighborhood_function
-
-        if callable(activation_distance):
-            raise TypeError("somkit.MiniSom does not support callable distances; use one "
-                            "of: " + ", ".join(_DISTANCES))
-        if activation_distance not in _DISTANCES:
-            msg = "%s not supported. Distances available: %s"
-            raise ValueError(msg % (activation_distance, ", ".join(_DISTANCES)))
-        self._activation_distance = activation_distance
+        self._activation_distance = self._choose(
+            activation_distance, {"euclidean": self._euclidean_distance,
+                                  "cosine": self._cosine_distance,
+                                  "manhattan": self._manhattan_distance,
+                                  "chebyshev": self._chebyshev_distance},
+            "Distances")
 
         self._grid, self._to_unit = self._layout(x, y, topology)
         self._from_unit = np.empty(x * y, dtype=np.int64)
         self._from_unit[self._to_unit.ravel()] = np.arange(x * y)
         self._neighbour_counts = self._grid.neighbour_counts()
-        self._native = Som(self._grid, self._to_native(weights),
-                           distance=activation_distance)
-        self._weights_cache = None
+        native_distance = (activation_distance if isinstance(activation_distance, str)
+                           else "euclidean")
+        self._native = Som(self._grid, self._to_native(weights), distance=native_distance)
+        self._exposed = None
         self._euclidean_cache = None
+
+    @staticmethod
+    def _choose(choice, named, kind):
+        """A callable as given, or the function a name stands for (MiniSom's error
+        otherwise)."""
+        if callable(choice):
+            return choice
+        if choice not in named:
+            msg = "%s not supported. %s available: %s"
+            raise ValueError(msg % (choice, kind, ", ".join(named)))
+        return named[choice]
 
     # ------------------------------------------------------------------ layout
 
@@ -193,8 +237,11 @@ class MiniSom:
         return self.topology == "rectangular"
 
     def _to_native(self, weights):
-        """MiniSom-shaped ``x × y × input_len`` weights as a ``units × input_len`` codebook."""
-        w = np.asarray(weights, dtype=np.float32)
+        """MiniSom-shaped ``x × y × input_len`` weights (``x × y`` when input_len is 1) as
+        a ``units × input_len`` float32 codebook."""
+        w = np.asarray(_as_float32(weights, "weights"), dtype=np.float32)
+        if self._input_len == 1 and w.shape == self._shape:
+            w = w.reshape(self._shape + (1,))
         if w.shape != self._shape + (self._input_len,):
             raise ValueError("weights must have shape %s, got %s"
                              % (self._shape + (self._input_len,), w.shape))
@@ -217,48 +264,71 @@ class MiniSom:
         i, j = np.divmod(flat, self._shape[1])
         return list(zip(i.tolist(), j.tolist()))
 
-    def _changed(self):
-        self._weights_cache = None
+    # ------------------------------------------------------------------ weights
+
+    @property
+    def _weights(self):
+        """The weights, a writable float64 ``x × y × input_len`` array whose writes take
+        effect (see the module documentation)."""
+        if self._exposed is None:
+            self._exposed = self._per_position(self._native.codebook).astype(np.float64)
+        return self._exposed
+
+    @_weights.setter
+    def _weights(self, weights):
+        self._native.codebook = self._to_native(weights)
         self._euclidean_cache = None
+        # A float64 array of the full shape becomes the weights array itself, so later
+        # writes to it take effect as in MiniSom; anything else is copied in.
+        full = (isinstance(weights, np.ndarray) and weights.dtype == np.float64
+                and weights.shape == self._shape + (self._input_len,))
+        self._exposed = weights if full else None
+
+    def get_weights(self):
+        """The weights of the neurons (``_weights``)."""
+        return self._weights
+
+    def _sync(self):
+        """Copies a handed-out weights array into the native map, and forgets it once
+        nobody else holds it (a reference here, one in the caller's frame and
+        getrefcount's own argument)."""
+        w = self._exposed
+        if w is None:
+            return
+        self._native.codebook = self._to_native(w)
+        self._euclidean_cache = None
+        if sys.getrefcount(w) <= 3:
+            self._exposed = None
+
+    def _native_changed(self):
+        """After the native map changed: the handed-out array, if any, gets the new
+        weights in place."""
+        self._euclidean_cache = None
+        if self._exposed is not None:
+            self._exposed[...] = self._per_position(self._native.codebook)
 
     def _set_weights(self, weights):
+        """Replaces every weight, in place for whoever holds ``_weights`` (as MiniSom's
+        initialisations write into its array)."""
         self._native.codebook = self._to_native(weights)
-        self._changed()
+        self._native_changed()
+
+    def _weights64(self):
+        """A float64 copy of the current weights in MiniSom's layout."""
+        self._sync()
+        return self._per_position(self._native.codebook).astype(np.float64)
 
     def _euclidean(self):
         """The map measuring euclidean distances (MiniSom's quantization, quantization and
         topographic errors and distance map always use the euclidean distance)."""
-        if self._activation_distance == "euclidean":
+        self._sync()
+        if self._native.distance == "euclidean":
             return self._native
         if self._euclidean_cache is None:
             m = self._native.copy()
             m.distance = "euclidean"
             self._euclidean_cache = m
         return self._euclidean_cache
-
-    def _learning_rate_schedule(self, max_iter):
-        return _learning_rate_schedule(self._decay_function, self._learning_rate, max_iter)
-
-    def _sigma_schedule(self, max_iter):
-        return _sigma_schedule(self._sigma_decay_function, self._sigma, max_iter)
-
-    # ------------------------------------------------------------------ weights
-
-    def get_weights(self):
-        """The weights, an ``x × y × input_len`` float32 array (read-only)."""
-        if self._weights_cache is None:
-            w = self._per_position(self._native.codebook)
-            w.setflags(write=False)
-            self._weights_cache = w
-        return self._weights_cache
-
-    @property
-    def _weights(self):
-        return self.get_weights()
-
-    @_weights.setter
-    def _weights(self, weights):
-        self._set_weights(weights)
 
     def get_euclidean_coordinates(self):
         """The positions of the neurons in the plane, as two ``x × y`` meshgrids xx, yy."""
@@ -267,6 +337,94 @@ class MiniSom:
     def convert_map_to_euclidean(self, xy):
         """The plane coordinates of the map position ``xy``."""
         return self._xx.T[xy], self._yy.T[xy]
+
+    def __getstate__(self):
+        self._sync()
+        state = self.__dict__.copy()
+        state["_exposed"] = None
+        state["_euclidean_cache"] = None
+        return state
+
+    # ------------------------------------------------------------------ MiniSom's formulas
+
+    def _inverse_decay_to_zero(self, learning_rate, t, max_iter):
+        """learning_rate · C / (C + t), C = max_iter / 100."""
+        return formulas.inverse_decay_to_zero(learning_rate, t, max_iter)
+
+    def _linear_decay_to_zero(self, learning_rate, t, max_iter):
+        """learning_rate · (1 − t / max_iter)."""
+        return formulas.linear_decay_to_zero(learning_rate, t, max_iter)
+
+    def _inverse_decay_to_one(self, sigma, t, max_iter):
+        """sigma / (1 + t · (sigma − 1) / max_iter)."""
+        return formulas.inverse_decay_to_one(sigma, t, max_iter)
+
+    def _linear_decay_to_one(self, sigma, t, max_iter):
+        """sigma + t · (1 − sigma) / max_iter."""
+        return formulas.linear_decay_to_one(sigma, t, max_iter)
+
+    def _asymptotic_decay(self, dynamic_parameter, t, max_iter):
+        """value / (1 + t / (max_iter / 2))."""
+        return formulas.asymptotic_decay(dynamic_parameter, t, max_iter)
+
+    def _gaussian(self, c, sigma):
+        """A gaussian centred in ``c``, an ``x × y`` array."""
+        return formulas.gaussian(self._xx, self._yy, c, sigma)
+
+    def _mexican_hat(self, c, sigma):
+        """A mexican hat centred in ``c``."""
+        return formulas.mexican_hat(self._xx, self._yy, c, sigma)
+
+    def _bubble(self, c, sigma):
+        """MiniSom's bubble: 1 in the square window |Δi| < σ, |Δj| < σ around ``c``."""
+        return formulas.minisom_bubble(self._neigx, self._neigy, c, sigma)
+
+    def _triangle(self, c, sigma):
+        """MiniSom's triangle: max(0, σ − |Δi|) · max(0, σ − |Δj|) around ``c``."""
+        return formulas.minisom_triangle(self._neigx, self._neigy, c, sigma)
+
+    def _somkit_bubble(self, c, sigma):
+        """The bubble somkit trains with: 1 where the grid distance to ``c`` is ≤ σ."""
+        return formulas.somkit_bubble(self._xx, self._yy, c, sigma)
+
+    def _somkit_triangle(self, c, sigma):
+        """The triangle somkit trains with: max(0, 1 − d/σ) of the grid distance d."""
+        return formulas.somkit_triangle(self._xx, self._yy, c, sigma)
+
+    def _euclidean_distance(self, x, w):
+        return formulas.euclidean_distance(x, w)
+
+    def _manhattan_distance(self, x, w):
+        return formulas.manhattan_distance(x, w)
+
+    def _chebyshev_distance(self, x, w):
+        return formulas.chebyshev_distance(x, w)
+
+    def _cosine_distance(self, x, w):
+        return formulas.cosine_distance(x, w)
+
+    # ------------------------------------------------------------------ which path
+
+    _NATIVE_DISTANCES = {"_euclidean_distance": "euclidean", "_cosine_distance": "cosine",
+                         "_manhattan_distance": "manhattan",
+                         "_chebyshev_distance": "chebyshev"}
+    _NATIVE_KERNELS = {"_gaussian": "gaussian", "_mexican_hat": "mexican_hat",
+                       "_somkit_bubble": "bubble", "_somkit_triangle": "triangle"}
+
+    def _own(self, function, table):
+        """The native name of one of this map's own methods, or None for anything else
+        (a callable, or a method of another map)."""
+        if getattr(function, "__self__", None) is not self:
+            return None
+        return table.get(function.__func__.__name__)
+
+    def _native_distance(self):
+        """The native distance name when activation runs natively, else None."""
+        name = self._own(self._activation_distance, self._NATIVE_DISTANCES)
+        return name if name == self._native.distance else None
+
+    def _native_kernel(self):
+        return self._own(self.neighborhood, self._NATIVE_KERNELS)
 
     # ------------------------------------------------------------------ checks
 
@@ -281,28 +439,108 @@ class MiniSom:
             msg = "Received %d features, expected %d." % (data_len, self._input_len)
             raise ValueError(msg)
 
+    def _check_fixed_points(self, fixed_points, data):
+        shape = self._shape
+        for k in fixed_points.keys():
+            if not isinstance(k, int):
+                raise TypeError("fixed points indexes must be integers.")
+            if k >= len(data) or k < 0:
+                raise ValueError("an index of a fixed point cannot be grater than "
+                                 "len(data) or less than 0.")
+            if fixed_points[k][0] >= shape[0] or fixed_points[k][1] >= shape[1]:
+                raise ValueError("coordinates for fixed point are out of boundaries.")
+            if fixed_points[k][0] < 0 or fixed_points[k][1] < 0:
+                raise ValueError("coordinates cannot be negative.")
+
+    def _sample(self, x):
+        """One sample as a float vector of length input_len (a scalar is broadcast, as
+        MiniSom's distances broadcast it)."""
+        v = np.asarray(x, dtype=float)
+        if v.ndim == 0 or v.size == 1:
+            return np.full(self._input_len, float(v.reshape(-1)[0]))
+        return v.reshape(-1) if v.size == self._input_len else v
+
     # ------------------------------------------------------------------ using the map
+
+    def _activate(self, x):
+        """Sets ``_activation_map`` to the distance of ``x`` to every neuron."""
+        if self._native_distance() is None:
+            self._activation_map = self._activation_distance(x, self._weights64())
+            return
+        v = self._sample(x)
+        if np.isnan(v).any():
+            self._activation_map = np.full(self._shape, np.nan)
+            return
+        self._sync()
+        self._activation_map = self._per_position(self._native.distances(v))
 
     def activate(self, x):
         """The distance of ``x`` to every neuron, an ``x × y`` array."""
-        self._activation_map = self._per_position(self._native.distances(x))
+        self._activate(x)
         return self._activation_map
 
     def winner(self, x):
         """The position (i, j) of the neuron nearest to ``x``."""
-        unit, _ = self._native.bmu(x)
+        if self._native_distance() is None:
+            self._activate(x)
+            return tuple(int(k) for k in np.unravel_index(self._activation_map.argmin(),
+                                                          self._activation_map.shape))
+        self._sync()
+        unit, _ = self._native.bmu(self._sample(x))
         return self._coords([unit])[0]
+
+    def _winners(self, data):
+        """The winning native unit of every sample."""
+        data = _as_float32(data)
+        if self._native_distance() is None:
+            w = self._weights64()
+            return np.array([self._to_unit[np.unravel_index(
+                self._activation_distance(x, w).argmin(), self._shape)] for x in data],
+                dtype=np.int64)
+        self._sync()
+        units, _ = self._native.bmus(data)
+        return units
+
+    def update(self, x, win, t, max_iteration):
+        """One MiniSom update of every neuron towards ``x``, around the winner ``win``, at
+        decay time ``t`` of ``max_iteration``."""
+        eta = self._learning_rate_decay_function(self._learning_rate, t, max_iteration)
+        sig = self._sigma_decay_function(self._sigma, t, max_iteration)
+        g = self.neighborhood(win, sig) * eta
+        w = self._weights64()
+        w += np.einsum("ij, ijk->ijk", g, x - w)
+        self._set_weights(w)
 
     def quantization(self, data):
         """The weights of every sample's winning neuron (euclidean), ``N × input_len``."""
         self._check_input_len(data)
-        units, _ = self._euclidean().bmus(data)
-        return self._native.codebook[units]
+        units, _ = self._euclidean().bmus(_as_float32(data))
+        return self._native.codebook[units].astype(np.float64)
 
     def quantization_error(self, data):
         """Mean distance between each sample and its best-matching neuron."""
         self._check_input_len(data)
-        return self._euclidean().quantization_error(data)
+        return self._euclidean().quantization_error(_as_float32(data))
+
+    def distortion_measure(self, data):
+        """Σᵢ Σ_c neighborhood(winner(dᵢ), σ)_c · ‖dᵢ − w_c‖, with the initial σ."""
+        w = self._weights64()
+        winners = self._coords(self._winners(data))
+        distortion = 0
+        for d, win in zip(np.asarray(data, dtype=float), winners):
+            distortion += np.multiply(self.neighborhood(win, self._sigma),
+                                      np.linalg.norm(d - w, axis=2)).sum()
+        return distortion
+
+    def _distance_from_weights(self, data):
+        """d[i, j], the euclidean distance between data[i] and the j-th weight."""
+        input_data = np.array(data)
+        weights = self._weights64()
+        weights_flat = weights.reshape(-1, weights.shape[2])
+        input_data_sq = np.power(input_data, 2).sum(axis=1, keepdims=True)
+        weights_flat_sq = np.power(weights_flat, 2).sum(axis=1, keepdims=True)
+        cross_term = np.dot(input_data, weights_flat.T)
+        return np.sqrt(np.maximum(0, -2 * cross_term + input_data_sq + weights_flat_sq.T))
 
     def topographic_error(self, data):
         """Share of samples whose best and second-best neurons are not adjacent
@@ -311,7 +549,32 @@ class MiniSom:
         if self._grid.units == 1:
             warn("The topographic error is not defined for a 1-by-1 map.")
             return np.nan
-        return self._euclidean().topographic_error(data)
+        return self._euclidean().topographic_error(_as_float32(data))
+
+    def _topographic_error_hexagonal(self, data):
+        """MiniSom's hexagonal topographic error, in numpy."""
+        b2mu_inds = np.argsort(self._distance_from_weights(data), axis=1)[:, :2]
+        b2mu_coords = np.array([[self._get_euclidean_coordinates_from_index(bmu[0]),
+                                 self._get_euclidean_coordinates_from_index(bmu[1])]
+                                for bmu in b2mu_inds])
+        b2mu_neighbors = [np.isclose(1, np.linalg.norm(bmu1 - bmu2))
+                          for bmu1, bmu2 in b2mu_coords]
+        return 1 - np.mean(b2mu_neighbors)
+
+    def _topographic_error_rectangular(self, data):
+        """MiniSom's rectangular topographic error, in numpy."""
+        t = 1.42
+        b2mu_inds = np.argsort(self._distance_from_weights(data), axis=1)[:, :2]
+        b2mu_x, b2mu_y = np.unravel_index(b2mu_inds, self._shape)
+        dxdy = np.hstack([np.diff(b2mu_x), np.diff(b2mu_y)])
+        return (np.linalg.norm(dxdy, axis=1) > t).mean()
+
+    def _get_euclidean_coordinates_from_index(self, index):
+        """The plane coordinates of the neuron with flat index ``index``."""
+        if index < 0:
+            return (-1, -1)
+        y = self._shape[1]
+        return self.convert_map_to_euclidean((int(index / y), index % y))
 
     def distance_map(self, scaling="sum"):
         """Each neuron's summed (``scaling='sum'``) or mean (``'mean'``) euclidean distance
@@ -328,15 +591,19 @@ class MiniSom:
     def activation_response(self, data):
         """How many times each neuron wins, an ``x × y`` float array."""
         self._check_input_len(data)
-        return self._per_position(self._native.hit_map(data).astype(float))
+        if self._native_distance() is None:
+            hits = np.bincount(self._winners(data), minlength=self._grid.units)
+        else:
+            self._sync()
+            hits = self._native.hit_map(_as_float32(data))
+        return self._per_position(hits.astype(float))
 
     def win_map(self, data, return_indices=False):
         """A dict mapping each winning position (i, j) to the list of samples it won
         (their indices with ``return_indices=True``)."""
         self._check_input_len(data)
-        units, _ = self._native.bmus(data)
         winmap = defaultdict(list)
-        for i, (x, position) in enumerate(zip(data, self._coords(units))):
+        for i, (x, position) in enumerate(zip(data, self._coords(self._winners(data)))):
             winmap[position].append(i if return_indices else x)
         return winmap
 
@@ -346,9 +613,8 @@ class MiniSom:
         self._check_input_len(data)
         if not len(data) == len(labels):
             raise ValueError("data and labels must have the same length.")
-        units, _ = self._native.bmus(data)
         winmap = defaultdict(list)
-        for label, position in zip(labels, self._coords(units)):
+        for label, position in zip(labels, self._coords(self._winners(data))):
             winmap[position].append(label)
         for position in winmap:
             winmap[position] = Counter(winmap[position])
@@ -359,7 +625,7 @@ class MiniSom:
     def random_weights_init(self, data):
         """Sets every neuron to a randomly picked sample (MiniSom's draws)."""
         self._check_input_len(data)
-        weights = np.array(self.get_weights(), dtype=float)
+        weights = self._weights64()
         for position in np.ndindex(*self._shape):
             rand_i = self._random_generator.randint(len(data))
             weights[position] = data[rand_i]
@@ -392,23 +658,54 @@ class MiniSom:
               use_epochs=False, fixed_points=None):
         """Online training: ``num_iteration`` updates (``num_iteration`` epochs of
         ``len(data)`` updates with ``use_epochs``), samples in order or, with
-        ``random_order``, in MiniSom's seeded random order."""
+        ``random_order``, in MiniSom's seeded random order. ``fixed_points`` maps sample
+        indices to the position (i, j) that wins them."""
         self._check_iteration_number(num_iteration)
         self._check_input_len(data)
-        if fixed_points:
-            raise NotImplementedError("somkit.MiniSom does not support fixed_points")
         generator = self._random_generator if random_order else None
-        iterations = _build_iteration_indexes(len(data), num_iteration, generator,
-                                              use_epochs)
-        self._native.train_presentations(
-            data, iterations,
-            learning_rate=self._learning_rate_schedule(num_iteration),
-            radius=self._sigma_schedule(num_iteration),
-            neighbourhood=self._neighborhood_function,
-            time_unit="epoch" if use_epochs else "iteration")
-        self._changed()
+        iterations = formulas.build_iteration_indexes(len(data), num_iteration, generator,
+                                                      use_epochs)
+        if fixed_points:
+            self._check_fixed_points(fixed_points, data)
+        lr = _native_schedule(self._learning_rate_decay_function, self._learning_rate,
+                              num_iteration)
+        sigma = _native_schedule(self._sigma_decay_function, self._sigma, num_iteration)
+        kernel = self._native_kernel()
+        native = (not fixed_points and lr is not None and sigma is not None
+                  and kernel is not None and self._native_distance() is not None)
+        if native:
+            self._sync()
+            self._native.train_presentations(
+                _as_float32(data), iterations, learning_rate=lr, radius=sigma,
+                neighbourhood=kernel, time_unit="epoch" if use_epochs else "iteration")
+            self._native_changed()
+        else:
+            self._train_in_python(data, iterations, num_iteration, use_epochs,
+                                  fixed_points or {}, verbose)
         if verbose:
             print("\n quantization error:", self.quantization_error(data))
+
+    def _train_in_python(self, data, iterations, num_iteration, use_epochs, fixed_points,
+                         verbose):
+        """MiniSom's training loop in numpy, for callables and fixed points."""
+        w = self._weights64()
+        if verbose:
+            iterations = _wrap_index__in_verbose(iterations)
+        data_len = len(data)
+        for t, iteration in enumerate(iterations):
+            x = np.asarray(data[iteration], dtype=float)
+            if iteration in fixed_points:
+                win = fixed_points[iteration]
+            else:
+                activation = self._activation_distance(x, w)
+                win = np.unravel_index(activation.argmin(), activation.shape)
+            decay = int(t / data_len) if use_epochs else int(t)
+            eta = self._learning_rate_decay_function(self._learning_rate, decay,
+                                                     num_iteration)
+            sig = self._sigma_decay_function(self._sigma, decay, num_iteration)
+            g = self.neighborhood(win, sig) * eta
+            w += np.einsum("ij, ijk->ijk", g, x - w)
+        self._set_weights(w)
 
     def train_random(self, data, num_iteration, verbose=False):
         """Online training picking samples in random order."""
@@ -424,27 +721,72 @@ class MiniSom:
         neighbourhood-weighted mean of all samples, by the decayed learning rate."""
         self._check_iteration_number(num_iteration)
         self._check_input_len(data)
-        data = _as_float32(data)
-        lr_schedule = self._learning_rate_schedule(num_iteration)
-        sigma_schedule = self._sigma_schedule(num_iteration)
-        for it in range(num_iteration):
-            learning_rate = lr_schedule.value(it, num_iteration)
-            sigma = sigma_schedule.value(it, num_iteration)
-            old = self._native.codebook if learning_rate != 1 else None
-            self._native.train(data, 1, mode="batch", radius=sigma,
-                               neighbourhood=self._neighborhood_function)
-            if old is not None:
-                new = self._native.codebook
-                self._native.codebook = (1 - learning_rate) * old + learning_rate * new
-        self._changed()
+        kernel = self._native_kernel()
+        if kernel is None or self._native_distance() is None:
+            self._train_batch_offline_in_python(data, num_iteration, verbose)
+        else:
+            self._train_batch_offline_natively(data, num_iteration, kernel)
         if verbose:
             print(f"Quantization Error: {self.quantization_error(data):.4f}")
 
+    def _train_batch_offline_natively(self, data, num_iteration, kernel):
+        data = _as_float32(data)
+        self._sync()
+        for it in range(num_iteration):
+            learning_rate = self._learning_rate_decay_function(self._learning_rate, it,
+                                                               num_iteration)
+            sigma = self._sigma_decay_function(self._sigma, it, num_iteration)
+            old = self._native.codebook if learning_rate != 1 else None
+            self._native.train(data, 1, mode="batch", radius=sigma, neighbourhood=kernel)
+            if old is not None:
+                new = self._native.codebook
+                self._native.codebook = (1 - learning_rate) * old + learning_rate * new
+        self._native_changed()
 
-def _as_float32(data):
+    def _train_batch_offline_in_python(self, data, num_iteration, verbose):
+        """MiniSom's batch loop in numpy, for callables."""
+        w = self._weights64()
+        data = np.asarray(data, dtype=float)
+        iterations = range(num_iteration)
+        if verbose:
+            iterations = _wrap_index__in_verbose(iterations)
+        for iteration in iterations:
+            learning_rate = self._learning_rate_decay_function(self._learning_rate,
+                                                               iteration, num_iteration)
+            sigma = self._sigma_decay_function(self._sigma, iteration, num_iteration)
+            numerator = np.zeros_like(w)
+            denominator = np.zeros(w.shape[:2])
+            for sample in data:
+                activation = self._activation_distance(sample, w)
+                bmu = np.unravel_index(activation.argmin(), activation.shape)
+                g = self.neighborhood(bmu, sigma)
+                numerator += g[:, :, np.newaxis] * sample
+                denominator += g
+            safe = np.where(denominator[:, :, np.newaxis] > 0,
+                            denominator[:, :, np.newaxis], 1.0)
+            mask = denominator > 0
+            w[mask] = (1 - learning_rate) * w[mask] + learning_rate * (numerator / safe)[mask]
+        self._set_weights(w)
+
+
+def _as_float32(data, name="data"):
     """Real-valued data as a C-contiguous float32 array (converted once); anything else is
-    passed on for the native core to reject with a clear message."""
+    passed on for the native core to reject with a clear message. A finite value beyond
+    the float32 range is an error that names it."""
     arr = np.asarray(data)
-    if arr.dtype.kind in "fiu":
-        return np.ascontiguousarray(arr, dtype=np.float32)
-    return data
+    if arr.dtype.kind not in "fiu":
+        return data
+    with np.errstate(over="ignore"):
+        converted = np.ascontiguousarray(arr, dtype=np.float32)
+    if converted is not arr and not np.isfinite(converted).all():
+        overflow = np.isinf(converted) & np.isfinite(arr)
+        if overflow.any():
+            place = np.unravel_index(np.argmax(overflow), arr.shape)
+            where = {1: "component %d", 2: "row %d, column %d"}.get(
+                len(place), "position %s" % (place,))
+            where = where % place if len(place) <= 2 else where
+            raise SomkitError(
+                "%s: the value %r at %s is not a finite float32 (beyond ±3.4e38, the "
+                "range in which somkit computes); scale the data down"
+                % (name, float(arr[place]), where))
+    return converted
