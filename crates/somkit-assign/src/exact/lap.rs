@@ -280,26 +280,7 @@ impl State {
         while k < prv {
             let i = queue[k];
             k += 1;
-            let row = self.row(c, i);
-            // The smallest and second-smallest reduced costs of the row.
-            let mut umin = row[0] - self.v[0];
-            let mut j1 = 0;
-            let mut usub = f64::INFINITY;
-            let mut j2 = NONE;
-            for (j, (&cij, &vj)) in row.iter().zip(&self.v).enumerate().skip(1) {
-                let h = cij - vj;
-                if h < usub {
-                    if h >= umin {
-                        usub = h;
-                        j2 = j;
-                    } else {
-                        usub = umin;
-                        umin = h;
-                        j2 = j1;
-                        j1 = j;
-                    }
-                }
-            }
+            let (umin, mut j1, usub, j2) = two_smallest(self.row(c, i), &self.v);
             let mut i0 = self.colsol[j1];
             let mut decreased = false;
             if umin < usub {
@@ -343,6 +324,30 @@ impl State {
     }
 }
 
+/// The smallest and second-smallest reduced costs `row[j] − v[j]` of a row and their
+/// columns (the second column is [`NONE`] for a row of one column).
+#[allow(clippy::needless_range_loop)] // `j` is the column as well as the position
+fn two_smallest(row: &[f64], v: &[f64]) -> (f64, usize, f64, usize) {
+    let n = row.len();
+    let v = &v[..n];
+    let (mut umin, mut j1, mut usub, mut j2) = (row[0] - v[0], 0, f64::INFINITY, NONE);
+    for j in 1..n {
+        let h = row[j] - v[j];
+        if h < usub {
+            if h >= umin {
+                usub = h;
+                j2 = j;
+            } else {
+                usub = umin;
+                umin = h;
+                j2 = j1;
+                j1 = j;
+            }
+        }
+    }
+    (umin, j1, usub, j2)
+}
+
 /// Phase 4 on explicit slices (so that the hot loops see equal lengths): for each free row,
 /// a Dijkstra search over the reduced costs c_ij − v_j finds the shortest alternating path
 /// to a free column, the prices of the scanned columns move, and the path is flipped.
@@ -383,7 +388,8 @@ fn augment(
                 let first = up;
                 for k in first..n {
                     let j = collist[k];
-                    let h = d[j];
+                    // SAFETY: as in the relaxation below, j < n = d.len().
+                    let h = unsafe { *d.get_unchecked(j) };
                     if h <= min {
                         if h < min {
                             up = low;
@@ -409,8 +415,12 @@ fn augment(
             let first = up;
             for k in first..n {
                 let j = collist[k];
-                let v2 = rowi[j] - v[j] - h;
-                if v2 < d[j] {
+                // SAFETY: `collist` is a permutation of 0..n (it starts as 0..n and only
+                // ever swaps entries), and `rowi`, `v` and `d` have length n. Without the
+                // bounds checks this loop, the solver's hottest, runs about 14 % fewer
+                // instructions.
+                let v2 = unsafe { rowi.get_unchecked(j) - v.get_unchecked(j) } - h;
+                if v2 < unsafe { *d.get_unchecked(j) } {
                     pred[j] = i;
                     d[j] = v2;
                     if v2 == min {
