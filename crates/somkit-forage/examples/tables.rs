@@ -1,6 +1,6 @@
 //! Tables 2–4 and the other experiments, ours beside the paper's.
 //!
-//! `cargo run --release -p somkit-forage --example tables -- [RUNS] [SEED] [EXPERIMENT...] [--methods a,b] [--repaired] [--random-k K]`
+//! `cargo run --release -p somkit-forage --example tables -- [RUNS] [SEED] [EXPERIMENT...] [--methods a,b] [--repaired | --calibrated] [--random-k K]`
 use std::time::Instant;
 
 use somkit_forage::experiment::{run_experiment, Experiment};
@@ -18,9 +18,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     while let Some(a) = it.next() {
         if a == "--markdown" {
             markdown = true;
-        } else if a == "--repaired" {
+        } else if a == "--repaired" || a == "--calibrated" {
             let k = config.random.rule;
-            config = MethodConfig::repaired();
+            config = if a == "--repaired" {
+                MethodConfig::repaired()
+            } else {
+                MethodConfig::calibrated()
+            };
             config.random.rule = k;
         } else if a == "--random-k" {
             let k = it.next().ok_or("--random-k needs a number")?.parse()?;

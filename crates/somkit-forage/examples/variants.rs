@@ -1,179 +1,87 @@
-//! FCGA under each reconstruction choice, on experiments 4.1–4.3.
+//! FCGA (or PCGA) under combinations of the reconstruction choices, on experiments 4.1–4.3.
 //!
-//! `cargo run --release -p somkit-forage --example variants -- [RUNS] [SEED]`
+//! `cargo run --release -p somkit-forage --example variants -- RUNS SEED [VARIANT ...]`
+//!
+//! A variant is a `+`-joined list of options applied to the defaults (`faithful` is none):
+//! `r1` reach radius 1 (R1), `F1` circular u2, `F2` penalty outside the product, `F3`
+//! one-sided u1, `F4c` / `F4t` the centre pull only while the candidate / the actual team is
+//! in one district, `mag` the magnitude premature test, `rel` a relative ε, `best` the
+//! best-ever output, `nochaos`, `elite` chaos keeps the elite, `gene` crossover at gene
+//! boundaries, `perbit` per-bit mutation, `l=N` the memory, `w2=X`, `repaired` and
+//! `calibrated` the presets, and `pcga` to run PCGA with the same GA options. Without
+//! variants a standard list runs.
 use somkit_forage::experiment::{run_experiment, Experiment};
-use somkit_forage::ga::{GaOutput, PrematureTest};
+use somkit_forage::fuzzy::PullRule;
+use somkit_forage::ga::{CrossoverCut, EpsilonScale, GaOutput, MutationRule, PrematureTest};
 use somkit_forage::{Method, MethodConfig};
+
+const STANDARD: [&str; 12] = [
+    "faithful",
+    "r1",
+    "F1",
+    "F3",
+    "F4t",
+    "repaired",
+    "repaired+mag",
+    "repaired+best",
+    "repaired+F4c",
+    "repaired+F4t",
+    "calibrated",
+    "calibrated+pcga",
+];
+
+/// The configuration and method a variant names.
+fn variant(spec: &str) -> Result<(MethodConfig, Method), String> {
+    let mut c = MethodConfig::default();
+    let mut method = Method::Fcga;
+    for token in spec.split('+') {
+        let f = c.fcga.fuzzy.as_mut().expect("FCGA has a fuzzy module");
+        match token {
+            "faithful" => {}
+            "repaired" => c = MethodConfig::repaired(),
+            "calibrated" => c = MethodConfig::calibrated(),
+            "r1" => c.run.reach_radius = 1.0,
+            "F1" => f.circular_u2 = true,
+            "F2" => f.penalty_outside = true,
+            "F3" => f.one_sided_u1 = true,
+            "F4c" => f.pull = PullRule::CandidateTogether,
+            "F4t" => f.pull = PullRule::TeamTogether,
+            "mag" => c.fcga.ga.premature_test = PrematureTest::Magnitude,
+            "rel" => c.fcga.ga.epsilon_scale = EpsilonScale::Relative,
+            "best" => c.fcga.ga.output = GaOutput::BestEver,
+            "nochaos" => c.fcga.ga.chaos.enabled = false,
+            "elite" => c.fcga.ga.chaos.keep_elite = true,
+            "gene" => c.fcga.ga.cut = CrossoverCut::GeneBoundary,
+            "perbit" => c.fcga.ga.mutation_rule = MutationRule::PerBit,
+            "pcga" => method = Method::Pcga,
+            t if t.starts_with("l=") => f.memory = t[2..].parse().map_err(|e| format!("{e}"))?,
+            t if t.starts_with("w2=") => f.w2 = t[3..].parse().map_err(|e| format!("{e}"))?,
+            t => return Err(format!("unknown option {t:?} in variant {spec:?}")),
+        }
+    }
+    if method == Method::Pcga {
+        c.pcga.ga = c.fcga.ga.clone();
+    }
+    Ok((c, method))
+}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let runs: usize = args.first().map_or(Ok(40), |a| a.parse())?;
     let seed: u64 = args.get(1).map_or(Ok(1), |a| a.parse())?;
-    let only: Option<&String> = args.get(2);
-    type Edit = fn(&mut MethodConfig);
-    let variants: Vec<(&str, Edit)> = vec![
-        ("faithful", |_| {}),
-        ("best-ever", |c| c.fcga.ga.output = GaOutput::BestEver),
-        ("magnitude", |c| {
-            c.fcga.ga.premature_test = PrematureTest::Magnitude
-        }),
-        ("no-chaos", |c| c.fcga.ga.chaos.enabled = false),
-        ("reach1", |c| c.run.reach_radius = 1.0),
-        ("F1", |c| c.fcga.fuzzy.as_mut().unwrap().circular_u2 = true),
-        ("F2", |c| {
-            c.fcga.fuzzy.as_mut().unwrap().penalty_outside = true
-        }),
-        ("F3", |c| c.fcga.fuzzy.as_mut().unwrap().one_sided_u1 = true),
-        ("F4", |c| {
-            c.fcga.fuzzy.as_mut().unwrap().pull_only_together = true
-        }),
-        ("l=3", |c| c.fcga.fuzzy.as_mut().unwrap().memory = 3),
-        ("l=20", |c| c.fcga.fuzzy.as_mut().unwrap().memory = 20),
-        ("F1+F3", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-        }),
-        ("F1+F3+best", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            c.fcga.ga.output = GaOutput::BestEver;
-        }),
-        ("F1+F3+F4", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.pull_only_together = true;
-        }),
-        ("F3+F4", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.one_sided_u1 = true;
-            f.pull_only_together = true;
-        }),
-        ("F1+F2+F3+F4", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.pull_only_together = true;
-            f.penalty_outside = true;
-        }),
-        ("F1+F3+F4+r1", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.pull_only_together = true;
-            c.run.reach_radius = 1.0;
-        }),
-        ("F1+F3+F4+best", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.pull_only_together = true;
-            c.fcga.ga.output = GaOutput::BestEver;
-        }),
-        ("F1+F3+F4+l3", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.pull_only_together = true;
-            f.memory = 3;
-        }),
-        ("r1+F1", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            c.run.reach_radius = 1.0;
-        }),
-        ("r1+F1+F3", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            c.run.reach_radius = 1.0;
-        }),
-        ("r1+F1+F3+F2", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.penalty_outside = true;
-            c.run.reach_radius = 1.0;
-        }),
-        ("r1+F3", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.one_sided_u1 = true;
-            c.run.reach_radius = 1.0;
-        }),
-        ("r1+F1+l20", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.memory = 20;
-            c.run.reach_radius = 1.0;
-        }),
-        ("r1+F1+F3+best", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            c.run.reach_radius = 1.0;
-            c.fcga.ga.output = GaOutput::BestEver;
-        }),
-        ("r1+F1+F3+mag", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            c.run.reach_radius = 1.0;
-            c.fcga.ga.premature_test = PrematureTest::Magnitude;
-        }),
-        ("x:r1+F1+F3+F4+mag", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.pull_only_together = true;
-            c.run.reach_radius = 1.0;
-            c.fcga.ga.premature_test = PrematureTest::Magnitude;
-        }),
-        ("x:r1+F1+F3+F4+best", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.pull_only_together = true;
-            c.run.reach_radius = 1.0;
-            c.fcga.ga.output = GaOutput::BestEver;
-        }),
-        ("x:r1+F1+F2+F3+F4+mag", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.pull_only_together = true;
-            f.penalty_outside = true;
-            c.run.reach_radius = 1.0;
-            c.fcga.ga.premature_test = PrematureTest::Magnitude;
-        }),
-        ("x:r1+F1+F3+mag+w2=0", |c| {
-            let f = c.fcga.fuzzy.as_mut().unwrap();
-            f.circular_u2 = true;
-            f.one_sided_u1 = true;
-            f.w2 = 0.0;
-            c.run.reach_radius = 1.0;
-            c.fcga.ga.premature_test = PrematureTest::Magnitude;
-        }),
-    ];
-    for (name, edit) in variants {
-        if only.is_some_and(|o| !name.starts_with(o.as_str())) {
-            continue;
-        }
-        let mut c = MethodConfig::default();
-        edit(&mut c);
-        let method = if std::env::var("METHOD").as_deref() == Ok("pcga") {
-            c.pcga.ga = c.fcga.ga.clone();
-            Method::Pcga
-        } else {
-            Method::Fcga
-        };
-        let mut line = format!("{name:<12}");
+    let specs: Vec<&str> = if args.len() > 2 {
+        args[2..].iter().map(String::as_str).collect()
+    } else {
+        STANDARD.to_vec()
+    };
+    for spec in specs {
+        let (c, method) = variant(spec)?;
+        let mut line = format!("{spec:<22}");
         for e in Experiment::TABLED {
             let r = run_experiment(&e, &[method], runs, seed, &c)?;
             let s = &r.rows[0].summary;
             line += &format!(
-                "  {}: mean {:>6} sd {:>6} failed {:>3} capped {:>6.1}",
+                "  {}: mean {:>6} sd {:>5} failed {:>3} capped {:>6.1}",
                 e.name(),
                 s.mean.map_or("-".into(), |v| format!("{v:.1}")),
                 s.sd.map_or("-".into(), |v| format!("{v:.1}")),

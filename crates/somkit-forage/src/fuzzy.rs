@@ -18,8 +18,11 @@
 //!   (R10).
 //!
 //! The modified fitness (eq. 18) is f = Σ_i [u1·u2·u3·(I(p_i) − w1·O(p_i)) + w2·u4].
-//! Flag F2 moves the obstacle penalty outside the product; flag F4 adds the w2·u4 term
-//! only when u3 = 1 (all robots in one district).
+//! Flag F2 moves the obstacle penalty outside the product. Flag F4 adds the w2·u4 term
+//! only when the robots are in one district, in one of two readings ([`PullRule`]): the
+//! candidate configuration's u3 = 1, or the team's actual configuration (before the move)
+//! in one district, as the paper's prose has it ("if the robots *already* stay in the same
+//! area, another fuzzy logic needs to be used to make some of them go out this area").
 
 use std::collections::VecDeque;
 
@@ -44,8 +47,24 @@ pub struct FuzzyParams {
     pub penalty_outside: bool,
     /// F3: one-sided u1 (1 when δ ≥ c).
     pub one_sided_u1: bool,
-    /// F4: the centre pull only when every robot is in one district.
-    pub pull_only_together: bool,
+    /// F4: when the centre pull applies (default always, as eq. 18 is written).
+    pub pull: PullRule,
+}
+
+/// When the w2·u4 term of eq. (18) is added.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PullRule {
+    /// To every chromosome, as eq. (18) is written (default).
+    #[default]
+    Always,
+    /// F4 on the candidate: only to a chromosome whose next configuration has every robot
+    /// in one district (u3 = 1). This rewards keeping the team together.
+    CandidateTogether,
+    /// F4 on the team: to every chromosome while the working robots' actual cells (before
+    /// the move) lie in one district, and to none otherwise. The pull then moves a gathered
+    /// team towards the centre, where it splits, and cannot hold a split team there.
+    TeamTogether,
 }
 
 impl Default for FuzzyParams {
@@ -56,7 +75,7 @@ impl Default for FuzzyParams {
             circular_u2: false,
             penalty_outside: false,
             one_sided_u1: false,
-            pull_only_together: false,
+            pull: PullRule::Always,
         }
     }
 }

@@ -5,6 +5,7 @@ use std::str::FromStr;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{ForageError, Result};
+use crate::fuzzy::PullRule;
 use crate::policy::{
     Assigner, AssignerKind, AssignerParams, Explorer, Genetic, GeneticParams, Oracle, RandomParams,
     RandomSearch, Sensed, Sweep,
@@ -178,6 +179,22 @@ impl MethodConfig {
         if let Some(f) = c.fcga.fuzzy.as_mut() {
             f.circular_u2 = true;
             f.one_sided_u1 = true;
+        }
+        c
+    }
+
+    /// [`MethodConfig::repaired`] with F4 read on the team ([`PullRule::TeamTogether`]):
+    /// FCGA's centre pull applies only while the robots' actual cells lie in one district.
+    ///
+    /// ```
+    /// use somkit_forage::{fuzzy::PullRule, MethodConfig};
+    /// let c = MethodConfig::calibrated();
+    /// assert_eq!(c.fcga.fuzzy.as_ref().map(|f| f.pull), Some(PullRule::TeamTogether));
+    /// ```
+    pub fn calibrated() -> Self {
+        let mut c = MethodConfig::repaired();
+        if let Some(f) = c.fcga.fuzzy.as_mut() {
+            f.pull = PullRule::TeamTogether;
         }
         c
     }

@@ -1,7 +1,7 @@
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use somkit_forage::fuzzy::{u1, u2, u3, u4};
+use somkit_forage::fuzzy::{u1, u2, u3, u4, PullRule};
 use somkit_forage::ga::GaOutput;
 use somkit_forage::policy::{reference_fitness, Genetic, GeneticParams};
 use somkit_forage::{run, Cell, Dir8, Observation, Policy, Result, RunOptions, Scenario};
@@ -119,13 +119,17 @@ fn checked(params: GeneticParams, s: &Scenario) -> Checked {
 #[test]
 fn fcga_fitness_tables_match_the_equations_with_every_flag() {
     let s = fig5();
-    for flags in 0..16u32 {
+    for flags in 0..24u32 {
         let mut p = GeneticParams::fcga();
         let f = p.fuzzy.as_mut().unwrap();
         f.circular_u2 = flags & 1 != 0;
         f.penalty_outside = flags & 2 != 0;
         f.one_sided_u1 = flags & 4 != 0;
-        f.pull_only_together = flags & 8 != 0;
+        f.pull = [
+            PullRule::Always,
+            PullRule::CandidateTogether,
+            PullRule::TeamTogether,
+        ][(flags / 8) as usize];
         p.ga.generations = 5;
         let mut policy = checked(p, &s);
         let s = s.clone().with_max_steps(30).unwrap();
@@ -173,4 +177,66 @@ fn fcga_records_its_terms_and_counts_chaos() {
         assert!((0.0..=1.0).contains(&t.u2) && (1.0..=3.0).contains(&t.u3));
     }
     assert!(r.diagnostics.chaos_events > 0);
+}
+
+/// Compares, at every step, FCGA's fitness with the centre pull on every chromosome and
+/// with F4 read on the team.
+struct PullProbe {
+    always: Genetic,
+    team: Genetic,
+    together_steps: usize,
+    split_steps: usize,
+}
+
+impl Policy for PullProbe {
+    fn name(&self) -> String {
+        "probe".into()
+    }
+
+    fn moves(&mut self, obs: &Observation<'_>) -> Result<Vec<Option<Dir8>>> {
+        let (ws, districts) = (obs.workspace(), obs.districts());
+        let robots = obs.robots();
+        let together = robots
+            .iter()
+            .all(|&c| districts.of(&ws, c) == districts.of(&ws, robots[0]));
+        for code in [0u64, 7, 100, 311, 511] {
+            let cells: Vec<Cell> = (0..robots.len())
+                .map(|g| robots[g].step(Dir8::from_code(code >> (3 * g))))
+                .collect();
+            let pull =
+                robots.len() as f64 * 100.0 * u4(cells.iter().map(|c| c.distance_to(ws.centre())));
+            let (a, t) = (self.always.fitness(obs, code), self.team.fitness(obs, code));
+            let expected = if together { a } else { a - pull };
+            assert!(
+                (t - expected).abs() < 1e-9,
+                "step {}: {t} vs {expected}",
+                obs.step()
+            );
+        }
+        if together {
+            self.together_steps += 1;
+        } else {
+            self.split_steps += 1;
+        }
+        let moves = self.always.moves(obs)?;
+        self.team.moves(obs)?;
+        Ok(moves)
+    }
+}
+
+#[test]
+fn f4_on_the_team_adds_the_centre_pull_only_while_the_robots_share_a_district() {
+    let s = scenario(
+        r#"{"robots": [[0, 0], [0, 0], [1, 0]], "targets": [[18, 28], [3, 25]], "max_steps": 40}"#,
+    );
+    let mut team = GeneticParams::fcga();
+    team.fuzzy.as_mut().unwrap().pull = PullRule::TeamTogether;
+    let mut probe = PullProbe {
+        always: Genetic::new(GeneticParams::fcga(), 5).unwrap(),
+        team: Genetic::new(team, 5).unwrap(),
+        together_steps: 0,
+        split_steps: 0,
+    };
+    run(&s, &mut probe, &RunOptions::default()).unwrap();
+    assert!(probe.together_steps > 0 && probe.split_steps > 0);
 }

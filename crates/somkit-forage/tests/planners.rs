@@ -11,13 +11,14 @@ fn every_planner_but_random_reaches_every_target_in_an_open_world() {
     let configs = [
         ("defaults", MethodConfig::default()),
         ("repaired", MethodConfig::repaired()),
+        ("calibrated", MethodConfig::calibrated()),
     ];
     for (label, config) in configs {
         for method in Method::ALL {
-            // Random search is not complete by design; FCGA is not complete either: with
-            // reach radius 0 it can circle a target, and its centre pull can park the team
-            // (both pinned below).
-            if matches!(method, Method::Random | Method::Fcga) {
+            // Random search is not complete by design. FCGA is complete only as calibrated:
+            // with reach radius 0 it can circle a target, and with the centre pull on every
+            // chromosome it can park the team at the centre (both pinned below).
+            if method == Method::Random || (method == Method::Fcga && label != "calibrated") {
                 continue;
             }
             for rep in 0..10 {

@@ -17,7 +17,7 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{ForageError, Result};
-use crate::fuzzy::{self, DispersionMemory, FuzzyParams};
+use crate::fuzzy::{self, DispersionMemory, FuzzyParams, PullRule};
 use crate::ga::{evolve, ChaosState, GaParams, GaStreams, MAX_GENES};
 use crate::grid::{Cell, Dir8};
 use crate::world::{Diagnostics, FuzzyTerms, Observation, Policy};
@@ -124,6 +124,8 @@ struct StepTables {
     centre: f64,
     width: f64,
     diagonal: f64,
+    /// Whether the working robots' actual cells lie in one district.
+    team_together: bool,
 }
 
 impl Genetic {
@@ -199,7 +201,25 @@ impl Genetic {
             centre,
             width,
             diagonal: ws.diagonal(),
+            team_together: team_together(obs, working),
         }
+    }
+}
+
+/// Whether the actual cells of the `working` robots lie in one district.
+fn team_together(obs: &Observation<'_>, working: &[usize]) -> bool {
+    let (ws, districts) = (obs.workspace(), obs.districts());
+    let mut of = working.iter().map(|&i| districts.of(&ws, obs.robots()[i]));
+    let first = of.next();
+    of.all(|d| Some(d) == first)
+}
+
+/// Whether the w2·u4 term applies, under `rule`, given the candidate's u3.
+fn pull_applies(rule: PullRule, candidate_u3: f64, team_together: bool) -> bool {
+    match rule {
+        PullRule::Always => true,
+        PullRule::CandidateTogether => candidate_u3 == 1.0,
+        PullRule::TeamTogether => team_together,
     }
 }
 
@@ -272,10 +292,10 @@ fn fuzzy_fitness(t: &StepTables, f: &FuzzyParams, code: u64) -> (f64, FuzzyTerms
         u4: fuzzy::u4([to_centre]),
     };
     let scale = terms.u1 * terms.u2 * terms.u3;
-    let pull = if f.pull_only_together && terms.u3 != 1.0 {
-        0.0
-    } else {
+    let pull = if pull_applies(f.pull, terms.u3, t.team_together) {
         f.w2 * terms.u4
+    } else {
+        0.0
     };
     let value = if f.penalty_outside {
         scale * field - penalty + n as f64 * pull
@@ -393,11 +413,16 @@ pub fn reference_fitness(
     let scale = fuzzy::u1(delta, memory.0, memory.1, n, f.one_sided_u1)
         * fuzzy::u2(&codes, f.circular_u2)
         * fuzzy::u3(&districts, obs.districts().count());
-    let u3_is_one = fuzzy::u3(&districts, obs.districts().count()) == 1.0;
-    let pull = if f.pull_only_together && !u3_is_one {
-        0.0
-    } else {
+    let candidate_u3 = fuzzy::u3(&districts, obs.districts().count());
+    let here: Vec<usize> = working
+        .iter()
+        .map(|&i| obs.districts().of(&ws, obs.robots()[i]))
+        .collect();
+    let together = here.iter().all(|&d| d == here[0]);
+    let pull = if pull_applies(f.pull, candidate_u3, together) {
         f.w2 * fuzzy::u4(cells.iter().map(|c| c.distance_to(ws.centre())))
+    } else {
+        0.0
     };
     cells
         .iter()
