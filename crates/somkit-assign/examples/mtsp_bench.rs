@@ -159,6 +159,7 @@ fn run_method(
     let plain = match method {
         Method::KmSomLs => Some(Method::KmSom),
         Method::RingSomLs => Some(Method::RingSom),
+        Method::TourSomLs => Some(Method::TourSom),
         _ => None,
     };
     if let (Some(p), Some(som)) = (plain, last_som.as_ref()) {
@@ -216,7 +217,12 @@ fn run_suite(suite: &str, objective: Objective, rows: &[Row], o: &Options) -> St
     }
     let base = o.methods.iter().position(|&m| m == Method::Baseline);
     let soms: Vec<usize> = (0..o.methods.len())
-        .filter(|&i| matches!(o.methods[i], Method::KmSom | Method::RingSom))
+        .filter(|&i| {
+            matches!(
+                o.methods[i],
+                Method::KmSom | Method::RingSom | Method::TourSom
+            )
+        })
         .collect();
     if base.is_some() {
         for &s in &soms {

@@ -4,7 +4,7 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use somkit_assign::routing::mtsp::{
-    exact, methods, mils, search, tsplib, Defect, Method, Metric, MtspError, MtspInstance,
+    exact, methods, mils, search, som, tsplib, Defect, Method, Metric, MtspError, MtspInstance,
     Objective,
 };
 use somkit_assign::Point;
@@ -472,4 +472,64 @@ fn bad_search_parameters_are_refused() {
         exact::solve(&big, Objective::MinMax),
         Err(MtspError::InvalidParameter { .. })
     ));
+}
+
+/// The elastic tour visits every city once, and on cities round a circle (given in a
+/// shuffled order) it finds the circle: the shortest tour.
+#[test]
+fn elastic_tour_follows_a_circle() {
+    let mut r = ChaCha8Rng::seed_from_u64(16);
+    let n = 60;
+    let mut angles: Vec<f64> = (0..n)
+        .map(|k| std::f64::consts::TAU * k as f64 / n as f64)
+        .collect();
+    for i in (1..n).rev() {
+        angles.swap(i, r.random_range(0..=i));
+    }
+    let pts: Vec<Point> = angles
+        .iter()
+        .map(|a| Point::new(50.0 + 40.0 * a.cos(), 50.0 + 40.0 * a.sin()))
+        .collect();
+    let inst = MtspInstance::new("circle", pts, Metric::Euclidean, 1).unwrap();
+    let order = som::tour_order(&inst, &som::TourParams::default()).unwrap();
+    let mut sorted = order.clone();
+    sorted.sort_unstable();
+    assert_eq!(sorted, (1..n).collect::<Vec<_>>());
+    let polygon = n as f64 * 2.0 * 40.0 * (std::f64::consts::PI / n as f64).sin();
+    let len = inst.route_length(&order);
+    assert!((len - polygon).abs() < 1e-9 * polygon, "{len} vs {polygon}");
+}
+
+#[test]
+fn bad_tour_parameters_are_refused() {
+    let pts: Vec<Point> = (0..5).map(|i| Point::new(i as f64, 0.0)).collect();
+    let inst = MtspInstance::new("x", pts, Metric::Euclidean, 2).unwrap();
+    let base = som::TourParams::default();
+    for bad in [
+        som::TourParams {
+            neurons_per_node: 0.5,
+            ..base.clone()
+        },
+        som::TourParams {
+            epochs: 0,
+            ..base.clone()
+        },
+        som::TourParams {
+            mu1: 0.9,
+            ..base.clone()
+        },
+        som::TourParams {
+            g0: 0.0,
+            ..base.clone()
+        },
+        som::TourParams {
+            g1: f64::NAN,
+            ..base.clone()
+        },
+    ] {
+        assert!(matches!(
+            som::tour(&inst, Objective::MinMax, &bad),
+            Err(MtspError::InvalidParameter { .. })
+        ));
+    }
 }

@@ -91,7 +91,7 @@ fn every_method_respects_the_tsplib_bounds_and_objective() {
         (Some(5), Some(7))
     );
     let methods = v["methods"].as_object().unwrap();
-    assert_eq!(methods.len(), 6);
+    assert_eq!(methods.len(), 8);
     for (name, m) in methods {
         assert_eq!(m["value"], m["total"], "{name}");
         let routes = m["routes"].as_array().unwrap();

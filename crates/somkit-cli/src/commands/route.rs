@@ -78,6 +78,13 @@ pub enum MethodArg {
     /// The elastic-ring SOM, then the local search.
     #[value(name = "som-ring+ls")]
     SomRingLs,
+    /// The elastic tour: one SOM ring through every city, cut into routes by the exact
+    /// split.
+    #[value(name = "som-tour")]
+    SomTour,
+    /// The elastic tour, then the local search.
+    #[value(name = "som-tour+ls")]
+    SomTourLs,
     /// Every method.
     All,
 }
@@ -91,6 +98,8 @@ impl MethodArg {
             MethodArg::SomKmLs => vec![Method::KmSomLs],
             MethodArg::SomRing => vec![Method::RingSom],
             MethodArg::SomRingLs => vec![Method::RingSomLs],
+            MethodArg::SomTour => vec![Method::TourSom],
+            MethodArg::SomTourLs => vec![Method::TourSomLs],
             MethodArg::All => Method::ALL.to_vec(),
         }
     }

@@ -6,6 +6,7 @@
 use super::instance::MtspInstance;
 use super::local_search::descend;
 use super::neighbours::Neighbours;
+use super::split::split;
 use super::tours::{Cost, Tours};
 use crate::routing::Objective;
 
@@ -53,60 +54,6 @@ fn giant_tour(inst: &MtspInstance, nb: &Neighbours) -> Vec<usize> {
     let mut t = Tours::with_bounds(inst, Objective::TotalLength, vec![tour], 1, n - 1);
     descend(&mut t, nb, None);
     t.routes.pop().expect("one route")
-}
-
-/// The best cut of `order` into m consecutive routes within the size bounds, by dynamic
-/// programming over (routes used, cities covered): O(m·n·w) with w the number of allowed
-/// route sizes. Min-max keeps (longest, total) lexicographically, min-sum (total,
-/// longest).
-pub(crate) fn split(inst: &MtspInstance, objective: Objective, order: &[usize]) -> Vec<Vec<usize>> {
-    let (n, m) = (order.len(), inst.salesmen());
-    let (lo, hi) = (inst.min_size(), inst.max_size().min(n));
-    // path[i]: length along order[0..=i].
-    let mut path = vec![0.0; n];
-    for i in 1..n {
-        path[i] = path[i - 1] + inst.dist(order[i - 1], order[i]);
-    }
-    // Route over order[i..j]: depot → order[i] → … → order[j-1] → depot.
-    let seg = |i: usize, j: usize| {
-        inst.dist(0, order[i]) + path[j - 1] - path[i] + inst.dist(order[j - 1], 0)
-    };
-    let combine = |acc: (f64, f64), len: f64| match objective {
-        Objective::MinMax => (acc.0.max(len), acc.1 + len),
-        Objective::TotalLength => (acc.0 + len, acc.1.max(len)),
-    };
-    const NONE: (f64, f64) = (f64::INFINITY, f64::INFINITY);
-    // best[k][j]: best value of k routes covering order[0..j]; from[k][j]: where the last starts.
-    let mut best = vec![vec![NONE; n + 1]; m + 1];
-    let mut from = vec![vec![0usize; n + 1]; m + 1];
-    best[0][0] = (0.0, 0.0);
-    for k in 1..=m {
-        for j in k * lo..=n {
-            let mut b = NONE;
-            let mut f = 0;
-            for size in lo..=hi.min(j) {
-                let i = j - size;
-                if best[k - 1][i].0.is_infinite() {
-                    continue;
-                }
-                let v = combine(best[k - 1][i], seg(i, j));
-                if v < b {
-                    b = v;
-                    f = i;
-                }
-            }
-            best[k][j] = b;
-            from[k][j] = f;
-        }
-    }
-    let mut routes = vec![Vec::new(); m];
-    let mut j = n;
-    for k in (1..=m).rev() {
-        let i = from[k][j];
-        routes[k - 1] = order[i..j].to_vec();
-        j = i;
-    }
-    routes
 }
 
 /// Makes `routes` (m lists covering every city once) respect the route-size bounds by

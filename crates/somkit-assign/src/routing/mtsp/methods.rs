@@ -5,7 +5,7 @@ use std::time::{Duration, Instant};
 use super::error::{MtspError, Result};
 use super::instance::{Evaluation, MtspInstance};
 use super::search::{self, Budget, SearchParams};
-use super::som::{self, RingParams};
+use super::som::{self, RingParams, TourParams};
 use crate::routing::Objective;
 use crate::som::KmNeuronParams;
 
@@ -25,17 +25,24 @@ pub enum Method {
     RingSom,
     /// The elastic-ring SOM followed by the local search.
     RingSomLs,
+    /// The elastic tour: one SOM ring through every city (pinned to the depot at m
+    /// neurons for min-max), cut into m routes by the exact split for the objective.
+    TourSom,
+    /// The elastic tour followed by the local search.
+    TourSomLs,
 }
 
 impl Method {
     /// Every method, in the order of the tables.
-    pub const ALL: [Method; 6] = [
+    pub const ALL: [Method; 8] = [
         Method::Baseline,
         Method::Descent,
         Method::KmSom,
         Method::KmSomLs,
         Method::RingSom,
         Method::RingSomLs,
+        Method::TourSom,
+        Method::TourSomLs,
     ];
 
     /// The method's name (what [`str::parse`] reads).
@@ -47,6 +54,8 @@ impl Method {
             Method::KmSomLs => "som-km+ls",
             Method::RingSom => "som-ring",
             Method::RingSomLs => "som-ring+ls",
+            Method::TourSom => "som-tour",
+            Method::TourSomLs => "som-tour+ls",
         }
     }
 }
@@ -73,7 +82,9 @@ impl std::str::FromStr for Method {
             .ok_or_else(|| MtspError::InvalidParameter {
                 name: "method",
                 value: s.to_string(),
-                reason: "one of baseline, descent, som-km, som-km+ls, som-ring, som-ring+ls",
+                reason:
+                    "one of baseline, descent, som-km, som-km+ls, som-ring, som-ring+ls, som-tour, \
+                         som-tour+ls",
             })
     }
 }
@@ -156,9 +167,21 @@ pub fn run(inst: &MtspInstance, method: Method, params: &RunParams) -> Result<Ru
             let out = som::ring(inst, &ring_params)?;
             (out.routes, 0, out.repaired)
         }
+        Method::TourSom | Method::TourSomLs => {
+            // The flower of m petals for min-max; one free ring for min-sum.
+            let tour_params = TourParams {
+                seed: params.seed,
+                petals: obj == Objective::MinMax,
+                ..TourParams::default()
+            };
+            let out = som::tour(inst, obj, &tour_params)?;
+            (out.routes, 0, out.repaired)
+        }
     };
     let routes = match method {
-        Method::KmSomLs | Method::RingSomLs => search::improve(inst, obj, routes)?.0,
+        Method::KmSomLs | Method::RingSomLs | Method::TourSomLs => {
+            search::improve(inst, obj, routes)?.0
+        }
         _ => routes,
     };
     let evaluation = inst.check(&routes)?;

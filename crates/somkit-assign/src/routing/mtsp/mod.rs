@@ -43,6 +43,7 @@ pub mod mils;
 mod neighbours;
 pub mod search;
 pub mod som;
+mod split;
 mod tours;
 pub mod tsplib;
 

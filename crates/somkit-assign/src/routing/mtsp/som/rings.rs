@@ -1,16 +1,9 @@
-//! The SOM methods on depot instances, each giving m valid routes (optionally improved
-//! afterwards by the baseline's [local search](super::search::improve)).
+//! The elastic-ring SOM after Somhom, Modares & Enkawa (Computers & OR 26(4), 1999).
 //!
-//! **K·M-neuron SOM** ([`km_neuron`]): the crate's [`KmNeuronSom`] in its routing regime,
-//! as it is: m groups of n neurons, every group starting at the depot (all robots stand
-//! there), the workload term balancing the open paths' lengths, the order of each path
-//! refined by its own 2-opt. Each path is then closed at the depot.
-//!
-//! **Elastic rings** ([`ring`]), after Somhom, Modares & Enkawa (Computers & OR 26(4),
-//! 1999): one ring of N neurons per salesman in the unit-box workspace, neuron 0 of every
-//! ring pinned to the depot. Ring k starts as a small circle through the depot, the m
-//! circles spread evenly around it. Every epoch presents the cities in a new seeded order.
-//! For city x, each ring offers its nearest free neuron; the winning ring minimises
+//! One ring of N neurons per salesman in the unit-box workspace, neuron 0 of every ring
+//! pinned to the depot. Ring k starts as a small circle through the depot, the m circles
+//! spread evenly around it. Every epoch presents the cities in a new seeded order. For
+//! city x, each ring offers its nearest free neuron; the winning ring minimises
 //! |x − y_k|·(1 + γ·(L_k − L̄)/L̄), with L_k the ring's closed length and L̄ the mean (the
 //! competition that balances the rings; γ = 0 switches it off). The winner and its ring
 //! neighbours move, y_j ← y_j + μ(t)·exp(−d_j²/G(t)²)·(x − y_j), d_j the winner's lateral
@@ -18,63 +11,15 @@
 //! over the epochs, μ(t) falls linearly from μ0 to μ0/10. At the end every city goes to the
 //! ring and neuron that win it under the same rule (without moving), and each ring's
 //! cities are visited in the order of their neurons along it, from the depot.
-//!
-//! A ring or path that ends with no city, or outside the route-size bounds, is repaired by
-//! moving single cities where they cost least; [`SomRoutes::repaired`] counts them.
 
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::construct::repair_sizes;
-use super::error::{MtspError, Result};
-use super::instance::{Evaluation, MtspInstance};
-use crate::plan::{Problem, Regime};
+use super::{bounding_box, finish, SomRoutes};
 use crate::point::Point;
-use crate::som::{KmNeuronParams, KmNeuronSom, Network};
-
-/// The routes a SOM method gives, with what it took to make them valid.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SomRoutes {
-    /// One list of cities per salesman (depot left out).
-    pub routes: Vec<Vec<usize>>,
-    /// Their evaluation.
-    pub evaluation: Evaluation,
-    /// Cities moved by the repair (0 when the SOM's own routes were valid).
-    pub repaired: usize,
-    /// Epochs run.
-    pub epochs: usize,
-}
-
-/// The K·M-neuron SOM with `params` (routing regime, every robot at the depot).
-///
-/// ```
-/// use somkit_assign::routing::mtsp::{som, Metric, MtspInstance};
-/// use somkit_assign::{som::KmNeuronParams, Point};
-/// let pts: Vec<Point> = (0..25).map(|i| Point::new((i * 7 % 11) as f64, (i * 5 % 13) as f64)).collect();
-/// let inst = MtspInstance::new("demo", pts, Metric::Euclidean, 3)?;
-/// let out = som::km_neuron(&inst, &KmNeuronParams::default())?;
-/// assert_eq!(inst.check(&out.routes)?, out.evaluation);
-/// # Ok::<(), somkit_assign::routing::mtsp::MtspError>(())
-/// ```
-pub fn km_neuron(inst: &MtspInstance, params: &KmNeuronParams) -> Result<SomRoutes> {
-    let som = KmNeuronSom::new(params.clone())?;
-    let depot = inst.points()[0];
-    let problem = Problem::new(
-        vec![depot; inst.salesmen()],
-        inst.points()[1..].to_vec(),
-        vec![1; inst.num_cities()],
-        Regime::Routing,
-    )?;
-    let out = som.plan(&problem, &mut Network::new())?;
-    let routes = out
-        .plan
-        .routes()
-        .iter()
-        .map(|r| r.iter().map(|&j| j + 1).collect())
-        .collect();
-    Ok(finish(inst, routes, out.epochs))
-}
+use crate::routing::mtsp::error::{MtspError, Result};
+use crate::routing::mtsp::instance::MtspInstance;
 
 /// Parameters of the elastic-ring SOM.
 #[derive(Debug, Clone, PartialEq)]
@@ -286,27 +231,5 @@ impl Rings {
                 r.into_iter().map(|(_, _, c)| c).collect()
             })
             .collect()
-    }
-}
-
-fn bounding_box(points: &[Point]) -> (Point, Point) {
-    let mut lo = Point::new(f64::INFINITY, f64::INFINITY);
-    let mut hi = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
-    for p in points {
-        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
-        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
-    }
-    (lo, hi)
-}
-
-/// Repairs the route sizes and evaluates.
-fn finish(inst: &MtspInstance, mut routes: Vec<Vec<usize>>, epochs: usize) -> SomRoutes {
-    let repaired = repair_sizes(inst, &mut routes);
-    let evaluation = Evaluation::new(routes.iter().map(|r| inst.route_length(r)).collect());
-    SomRoutes {
-        routes,
-        evaluation,
-        repaired,
-        epochs,
     }
 }
