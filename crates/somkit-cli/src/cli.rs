@@ -4,7 +4,8 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 use crate::commands::{
-    assign, classify, colors, digits, enumerate, forage, map, reproduce, route, simulate, train,
+    assign, classify, colors, digits, enumerate, forage, map, reproduce, roles, route, shoot,
+    simulate, train,
 };
 use crate::distributed;
 use crate::training::TrainPlan;
@@ -39,6 +40,12 @@ pub enum Command {
     Forage(forage::ForageArgs),
     /// Solve a depot multiple-TSP benchmark instance (min-max or min-sum) and draw the routes.
     Route(route::RouteArgs),
+    /// Role assignment with heterogeneous robots: exact, greedy and SOM on random and soccer
+    /// instances, with tables, JSON and pictures.
+    Roles(roles::RolesArgs),
+    /// The shooting experiment: collect random shots, train the RBF and supervised-SOM
+    /// decisions, evaluate them and the baselines, and draw the shots.
+    Shoot(shoot::ShootArgs),
     /// Run every experiment of the report and write REPORT.md beside the pictures.
     Reproduce(reproduce::ReproduceArgs),
 }
@@ -59,6 +66,8 @@ impl Command {
             Command::Forage(a) => forage::run(a),
             Command::Reproduce(a) => reproduce::run(a),
             Command::Route(a) => route::run(a),
+            Command::Roles(a) => roles::run(a),
+            Command::Shoot(a) => shoot::run(a),
         }
     }
 }

@@ -13,6 +13,8 @@
 //! | `assign` | solves a robot task assignment by SOM, exactly or at random |
 //! | `enumerate` | the distribution of every arrangement of an instance |
 //! | `forage` | foraging in unknown grid worlds: Ni & Yang's FCGA, its baselines and the SOM planners, with pictures and the paper's tables |
+//! | `roles` | role assignment with heterogeneous robots: exact, greedy and SOM, random and soccer instances |
+//! | `shoot` | the shooting experiment: data collection, RBF and supervised-SOM decisions, baselines, pictures |
 //! | `reproduce` | everything above, with `REPORT.md` setting the report's numbers beside ours |
 //!
 //! Every subcommand turns its flags into one validated plan before any work starts, writes

@@ -13,5 +13,7 @@ mod help;
 mod interrupt;
 mod map;
 mod reproduce;
+mod roles;
 mod route;
+mod shoot;
 mod train;

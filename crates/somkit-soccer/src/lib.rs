@@ -13,6 +13,7 @@
 //!   centre, the widest gap.
 //! - [`learn`]: data collection and the learned shooters, an RBF network and a supervised
 //!   SOM.
+//! - [`paper`]: the paper's published counts.
 //! - [`evaluate`](mod@evaluate): success rates with Wilson intervals on seeded trials, the
 //!   same trials for every shooter, and the calibration of the defenders' speed to the
 //!   paper's 59.7 %.
@@ -35,6 +36,7 @@ pub mod decision;
 mod error;
 pub mod evaluate;
 pub mod learn;
+pub mod paper;
 pub mod params;
 pub mod sim;
 

@@ -22,6 +22,7 @@
 //! | quantile-quantile plot | [`draw_qq`] |
 //! | strip of colour maps with captions | [`draw_snapshot_strip`] |
 //! | foraging run: grid, districts, obstacles, targets, trajectories | [`draw_forage`] |
+//! | playing field: goals, ball, robots, defenders, roles, paths, aims | [`draw_field`] |
 //!
 //! ```no_run
 //! use somkit::Grid;
@@ -49,6 +50,7 @@ mod colormap;
 mod colour_bar;
 mod curves;
 mod error;
+mod field;
 mod forage;
 mod grid_cells;
 mod heatmap;
@@ -73,6 +75,7 @@ pub use axes::{Corner, COORD_LIMIT};
 pub use colormap::Colormap;
 pub use curves::{draw_curves, CurveOptions, Series};
 pub use error::{Result, VizError};
+pub use field::{draw_field, FieldLine, FieldMark, FieldOptions, FieldScene, LineKind, MarkKind};
 pub use forage::{draw_forage, ForageOptions, ForageScene};
 pub use heatmap::{draw_heat_map, HeatMapOptions};
 pub use histogram::{draw_histogram, HistogramOptions, Marker};

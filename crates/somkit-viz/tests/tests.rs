@@ -2,5 +2,6 @@
 
 mod common;
 mod errors;
+mod field;
 mod forage;
 mod render;

@@ -8,6 +8,8 @@ pub mod enumerate;
 pub mod forage;
 pub mod map;
 pub mod reproduce;
+pub mod roles;
 pub mod route;
+pub mod shoot;
 pub mod simulate;
 pub mod train;

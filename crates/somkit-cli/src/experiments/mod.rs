@@ -8,3 +8,5 @@ pub(crate) mod colours;
 pub(crate) mod digits;
 pub(crate) mod enumeration;
 pub(crate) mod forage;
+pub(crate) mod roles;
+pub(crate) mod shooting;

@@ -22,12 +22,14 @@ use std::time::Instant;
 use anyhow::Result;
 use clap::Args;
 use serde::Serialize;
+use somkit_soccer::ShotFrame;
 
 use crate::args::{Common, DataArgs};
 use crate::datasets::DataDir;
 use crate::experiments::colours::{ColoursPlan, ColoursResult};
 use crate::experiments::digits::{DigitsPlan, DigitsResult};
 use crate::experiments::forage::ForageReproduction;
+use crate::experiments::shooting::{ShootPlan, ShootResult};
 use crate::output::{print_json, OutDir};
 use crate::progress::Progress;
 use experiments::{Case, CountRow, MethodRow};
@@ -62,6 +64,8 @@ pub struct ReproducePlan {
     pub forage_runs: usize,
     /// Side of the plane of the 3 × 3 and 7 × 7 cases (the report: 8).
     pub side: f64,
+    /// Yang et al.'s shooting experiment, one run per frame of θs.
+    pub shooting: Vec<ShootPlan>,
 }
 
 impl ReproducePlan {
@@ -80,8 +84,34 @@ impl ReproducePlan {
             instances: if quick { 20 } else { 200 },
             forage_runs: if quick { 10 } else { 200 },
             side: 8.0,
+            shooting: shooting_plans(quick, seed),
         })
     }
+}
+
+/// The shooting runs: the paper's 1,000 collected shots and 300 trials in both frames of
+/// θs; the full setting adds 10,000 trials and the sweep of RBF units.
+fn shooting_plans(quick: bool, seed: u64) -> Vec<ShootPlan> {
+    [ShotFrame::Field, ShotFrame::RelativeToGoal]
+        .into_iter()
+        .map(|frame| ShootPlan {
+            collect: somkit_soccer::paper::COLLECTION_TRIALS,
+            trials: if quick {
+                vec![somkit_soccer::paper::RBF_TRIALS]
+            } else {
+                vec![somkit_soccer::paper::RBF_TRIALS, 10_000]
+            },
+            frame,
+            units: 30,
+            som: (6, 6),
+            sweep: match (quick, frame) {
+                (false, ShotFrame::RelativeToGoal) => vec![5, 10, 20, 30, 50, 100],
+                _ => Vec::new(),
+            },
+            pictures: 1,
+            seed,
+        })
+        .collect()
 }
 
 /// Everything `somkit reproduce` measured.
@@ -100,6 +130,8 @@ pub struct ReproduceResult {
     pub comparison7: Vec<MethodRow>,
     /// Ni & Yang's foraging experiments.
     pub forage: ForageReproduction,
+    /// Yang et al.'s shooting experiment, one run per frame.
+    pub shooting: Vec<ShootResult>,
     /// Seconds per part (the parts run at the same time, so these add up to more than
     /// the whole run).
     pub seconds: Vec<(String, f64)>,

@@ -8,12 +8,14 @@ use std::time::Instant;
 use anyhow::Result;
 
 use super::experiments::{case, comparison, count_table, Case, CountRow, MethodRow};
+use super::markdown::folder;
 use super::published::{CASE3, CASE7};
 use super::{ReproducePlan, ReproduceResult};
 use crate::datasets::DataDir;
 use crate::experiments::colours::ColoursResult;
 use crate::experiments::digits::DigitsResult;
 use crate::experiments::forage::{self, ForageReproduction};
+use crate::experiments::shooting::{self, ShootResult};
 use crate::experiments::{colours, digits};
 use crate::output::OutDir;
 use crate::progress::Progress;
@@ -36,7 +38,7 @@ pub fn reproduce(
     out: &OutDir,
     progress: &Progress,
 ) -> Result<ReproduceResult> {
-    let (((table, colors), digits), ((cases, comparisons), forage)) = rayon::join(
+    let (((table, colors), digits), ((cases, comparisons), (forage, shooting))) = rayon::join(
         || {
             rayon::join(
                 || {
@@ -56,7 +58,12 @@ pub fn reproduce(
                         || timed(|| comparison_part(plan, progress)),
                     )
                 },
-                || timed(|| forage_part(plan, progress)),
+                || {
+                    rayon::join(
+                        || timed(|| forage_part(plan, progress)),
+                        || timed(|| shooting_part(plan, out, progress)),
+                    )
+                },
             )
         },
     );
@@ -66,6 +73,7 @@ pub fn reproduce(
     let ((case3, case7), t4) = cases?;
     let ((comparison3, comparison7), t5) = comparisons?;
     let (forage, t6) = forage?;
+    let (shooting, t7) = shooting?;
     let seconds = [
         ("Table 1.1 (arrangements)", t1),
         ("colours (Figures 3.2, 4.1-4.4)", t2),
@@ -73,6 +81,7 @@ pub fn reproduce(
         ("assignment cases (Figures 4.7-4.11)", t4),
         ("comparison over random instances", t5),
         ("foraging (Ni & Yang, Tables 2-4)", t6),
+        ("shooting (Yang et al., section 4)", t7),
     ];
     Ok(ReproduceResult {
         plan: plan.clone(),
@@ -84,6 +93,7 @@ pub fn reproduce(
         comparison3,
         comparison7,
         forage,
+        shooting,
         seconds: seconds.iter().map(|(n, s)| (n.to_string(), *s)).collect(),
         threads: rayon::current_num_threads(),
     })
@@ -138,6 +148,21 @@ fn comparison_part(
 fn forage_part(plan: &ReproducePlan, progress: &Progress) -> Result<ForageReproduction> {
     progress.note("Foraging (Ni & Yang 2012, Tables 2 to 4 and section 5)");
     forage::reproduction(plan.forage_runs, plan.seed, progress)
+}
+
+fn shooting_part(
+    plan: &ReproducePlan,
+    out: &OutDir,
+    progress: &Progress,
+) -> Result<Vec<ShootResult>> {
+    progress.note("Shooting past two defenders (Yang et al. 2007, section 4)");
+    plan.shooting
+        .iter()
+        .map(|p| {
+            let dir = out.sub(folder(p.frame));
+            shooting::experiment(p, None, &dir, progress)
+        })
+        .collect()
 }
 
 /// The run-time table: seconds per part and the total.

@@ -4,6 +4,9 @@
 mod assignment;
 mod forage;
 mod maps;
+mod shooting;
+
+pub(super) use shooting::folder;
 
 use super::published::CASE7;
 use super::runner::seconds_table;
@@ -53,6 +56,7 @@ pub fn document(r: &ReproduceResult, total_seconds: f64) -> String {
     assignment::case7(&mut md, &r.case7);
     assignment::comparisons(&mut md, r);
     forage::section(&mut md, &r.forage);
+    shooting::section(&mut md, &r.shooting);
     errata(&mut md);
     md.heading(2, "Run time");
     md.para(
