@@ -121,6 +121,9 @@ pub struct FieldLine {
     pub kind: LineKind,
 }
 
+/// A segment from one point to another.
+pub type Segment = ((f64, f64), (f64, f64));
+
 /// What a field picture shows.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FieldScene<'a> {
@@ -129,7 +132,7 @@ pub struct FieldScene<'a> {
     /// The field's y range.
     pub y: (f64, f64),
     /// Goal mouths, as segments (drawn thick).
-    pub goals: &'a [((f64, f64), (f64, f64))],
+    pub goals: &'a [Segment],
     /// Lines, drawn below the marks.
     pub lines: &'a [FieldLine],
     /// Marks.

@@ -75,7 +75,9 @@ pub use axes::{Corner, COORD_LIMIT};
 pub use colormap::Colormap;
 pub use curves::{draw_curves, CurveOptions, Series};
 pub use error::{Result, VizError};
-pub use field::{draw_field, FieldLine, FieldMark, FieldOptions, FieldScene, LineKind, MarkKind};
+pub use field::{
+    draw_field, FieldLine, FieldMark, FieldOptions, FieldScene, LineKind, MarkKind, Segment,
+};
 pub use forage::{draw_forage, ForageOptions, ForageScene};
 pub use heatmap::{draw_heat_map, HeatMapOptions};
 pub use histogram::{draw_histogram, HistogramOptions, Marker};

@@ -105,7 +105,7 @@ fn shooting_plans(quick: bool, seed: u64) -> Vec<ShootPlan> {
             units: 30,
             som: (6, 6),
             sweep: match (quick, frame) {
-                (false, ShotFrame::RelativeToGoal) => vec![5, 10, 20, 30, 50, 100],
+                (false, ShotFrame::RelativeToGoal) => vec![10, 30, 100],
                 _ => Vec::new(),
             },
             pictures: 1,
