@@ -151,7 +151,13 @@ fn bad_shoot_input_gets_clear_errors() {
         ),
     ];
     for (args, needle) in cases {
-        let line = run_error(somkit().arg("shoot").args(&args).arg("--out").arg(&out));
+        let line = run_error(
+            somkit()
+                .args(["shoot", "--quiet"])
+                .args(&args)
+                .arg("--out")
+                .arg(&out),
+        );
         assert!(line.contains(needle), "{args:?}: {line}");
     }
     assert!(!out.exists(), "no output for bad input");
