@@ -3,6 +3,7 @@
 mod common;
 
 mod assign;
+mod assign_costs;
 mod classify;
 mod colors;
 mod digits;

@@ -222,6 +222,30 @@ fn cases() -> Vec<Case> {
             message: "somkit: error: bad instance file robots.json: cannot parse the instance (JSON) at line 1: missing field `targets` at line 1 column 28",
         },
         Case {
+            test: "a_cost_matrix_with_nan",
+            input: "cost matrix with a NaN entry",
+            fixture: |d| drop(write(d, "costs.csv", "1,2\nnan,3\n")),
+            args: &["assign", "--costs", "costs.csv", "--out", "out"],
+            code: 1,
+            message: "somkit: error: cannot assign the 2 x 2 cost matrix of costs.csv: the cost matrix contains invalid numeric entries: entry (1, 0) is NaN (NaN is not a cost)",
+        },
+        Case {
+            test: "an_infeasible_cost_matrix",
+            input: "cost matrix whose every assignment uses a forbidden pair (`inf`)",
+            fixture: |d| drop(write(d, "costs.csv", "inf,inf\n1,2\n")),
+            args: &["assign", "--costs", "costs.csv", "--out", "out"],
+            code: 1,
+            message: "somkit: error: cannot assign the 2 x 2 cost matrix of costs.csv: the cost matrix is infeasible: every assignment of 2 pairs uses a forbidden (infinite) entry",
+        },
+        Case {
+            test: "a_ragged_cost_matrix",
+            input: "cost matrix CSV with rows of different lengths",
+            fixture: |d| drop(write(d, "costs.csv", "1,2\n3\n")),
+            args: &["assign", "--costs", "costs.csv", "--out", "out"],
+            code: 1,
+            message: "somkit: error: bad cost matrix file costs.csv: line 2 has 1 values, the first row 2: a cost matrix has rows of equal length",
+        },
+        Case {
             test: "a_negative_map_size",
             input: "negative map size",
             fixture: good_csv,
@@ -423,6 +447,9 @@ case_tests! {
     a_bit_flipped_model_file
     a_model_file_of_another_version
     an_instance_without_targets
+    a_cost_matrix_with_nan
+    an_infeasible_cost_matrix
+    a_ragged_cost_matrix
     a_negative_map_size
     a_zero_map_size
     a_learning_rate_of_zero

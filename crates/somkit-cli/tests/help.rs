@@ -18,7 +18,15 @@ fn every_subcommand_has_help_with_its_stable_flags() {
         ("digits", &["--quick", "--epochs", "--data-dir"]),
         (
             "assign",
-            &["--instance", "--random", "--method", "--seed", "--json"],
+            &[
+                "--instance",
+                "--random",
+                "--method",
+                "--costs",
+                "--maximize",
+                "--seed",
+                "--json",
+            ],
         ),
         ("enumerate", &["--instance", "--random", "--bins", "--json"]),
         ("reproduce", &["--out", "--quick"]),

@@ -1,13 +1,15 @@
 //! `somkit assign`: assigns K robots to M targets with the K-neuron SOM, exactly, or at
 //! random, prints a table (or one JSON object) and draws robots, targets, the assignment
-//! and the SOM's trajectories.
+//! and the SOM's trajectories; with `--costs FILE`, solves a given cost matrix instead
+//! ([`super::assign_costs`]).
 
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use clap::Args;
 use serde_json::{json, Map, Value};
 use somkit_assign::som::KNeuronSom;
 use somkit_assign::Instance;
 
+use super::assign_costs::{self, CostsArgs};
 use crate::args::{Common, InstanceArgs, SomArgs};
 use crate::experiments::assignment::{check_exact_memory, draw, solve, Method, Solved};
 use crate::output::{print_json, OutDir};
@@ -16,6 +18,7 @@ use crate::table::{num, Table};
 
 /// Flags of `somkit assign`.
 #[derive(Args, Debug, Clone)]
+#[command(mut_arg("instance", |a| a.required_unless_present("costs")))]
 pub struct AssignArgs {
     #[command(flatten)]
     pub source: InstanceArgs,
@@ -29,11 +32,20 @@ pub struct AssignArgs {
     #[arg(long, value_name = "SIZE", value_parser = crate::memory::parse_size_arg)]
     pub memory_limit: Option<u128>,
     #[command(flatten)]
+    pub costs: CostsArgs,
+    #[command(flatten)]
     pub common: Common,
 }
 
 /// Runs `somkit assign`.
 pub fn run(args: AssignArgs) -> Result<()> {
+    match &args.costs.costs {
+        Some(path) => return assign_costs::run(path, &args.costs, &args.common),
+        None if args.costs.maximize => {
+            bail!("--maximize applies to a cost matrix: give --costs FILE")
+        }
+        None => {}
+    }
     let params = args.som.params(args.common.seed)?;
     let inst = args.source.instance(args.common.seed)?;
     inst.check_cover()

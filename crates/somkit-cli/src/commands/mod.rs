@@ -1,6 +1,7 @@
 //! One module per subcommand: its flags, its validated plan, and its run.
 
 pub mod assign;
+pub mod assign_costs;
 pub mod classify;
 pub mod colors;
 pub mod digits;
