@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds the somkit wheel once and tests the installed wheel in a fresh virtual
 # environment: somkit's own pytest suite (python/tests, which compares somkit with MiniSom
-# 2.3.6, scipy and the Rust library), then MiniSom 2.3.6's own test suite and scipy's
-# linear_sum_assignment tests, taken from the installed packages at run time
-# (python/upstream/run.py).
+# 2.3.6, scipy and the Rust library), then MiniSom 2.3.6's own test suite (44 tests) and
+# scipy's linear_sum_assignment test file (22 tests in scipy 1.17.1, the version pinned
+# here), taken whole from the installed packages at run time (python/upstream/run.py).
 #
 #   python/run_tests.sh [pytest arguments for python/tests]
 #
@@ -34,8 +34,8 @@ step "built $(basename "$wheel")"
 py="$scratch/test/bin/python"
 "$py" -m pip install -q --upgrade pip
 env PATH="$scratch/test/bin:/usr/bin:/bin" "$py" -m pip install -q \
-  "$wheel" pytest scipy minisom==2.3.6
-step "installed the wheel, pytest, scipy and minisom 2.3.6"
+  "$wheel" pytest scipy==1.17.1 minisom==2.3.6
+step "installed the wheel, pytest, scipy 1.17.1 and minisom 2.3.6"
 
 # 3. somkit's own tests, against the installed package (not the source tree).
 (cd "$here" && "$py" -m pytest -q -p no:cacheprovider tests "$@")

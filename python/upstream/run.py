@@ -13,9 +13,11 @@ into this repository):
   ``from scipy.optimize import linear_sum_assignment`` replaced by
   ``from somkit.assign import linear_sum_assignment``.
 
-Each suite runs under pytest in a fresh temporary folder. The run fails unless every test
-passes, except the tests in ``EXPECTED_FAILURES``, which must fail with an
-``AssertionError`` at the named line (python/README.md gives the reasons).
+Each suite runs whole (every test of the file, nothing deselected) under pytest in a fresh
+temporary folder. The run fails unless pytest collects ``EXPECTED_COUNTS`` tests (so that a
+suite that silently shrank is noticed) and every test passes, except the tests in
+``EXPECTED_FAILURES``, which must fail with an ``AssertionError`` at the named line
+(python/README.md gives the reasons).
 
     python python/upstream/run.py [minisom|scipy ...]
 """
@@ -30,6 +32,11 @@ import tempfile
 import xml.etree.ElementTree as ET
 
 MINISOM_VERSION = "2.3.6"
+
+#: suite -> how many tests its file holds: MiniSom 2.3.6's TestMinisom, and
+#: test_linear_assignment.py of the scipy that python/run_tests.sh installs (its
+#: parametrised cases count one each, as pytest counts them).
+EXPECTED_COUNTS = {"minisom": 44, "scipy": 22}
 
 #: test id -> (the source text of the assertion that fails, why somkit is right).
 EXPECTED_FAILURES = {
@@ -91,11 +98,16 @@ def run(name, make):
                         f"--junitxml={report}", filename], cwd=tmp)
         if not report.exists():
             return [f"{name}: pytest wrote no report"]
-        cases = ET.parse(report).getroot().iter("testcase")
-        return check(name, list(cases))
+        cases = list(ET.parse(report).getroot().iter("testcase"))
+        problems = check(name, cases)
+        if len(cases) != EXPECTED_COUNTS[name]:
+            problems.append(f"{name}: pytest ran {len(cases)} tests, {EXPECTED_COUNTS[name]} "
+                            "expected (is the installed version the one run_tests.sh pins?)")
+        return problems
 
 
 def check(name, cases):
+    """Checks every test case of one suite against ``EXPECTED_FAILURES``."""
     problems, passed, expected = [], 0, 0
     for case in cases:
         test_id = f"{case.get('classname')}.{case.get('name')}"
@@ -114,7 +126,7 @@ def check(name, cases):
             problems.append(f"{test_id} did not pass")
         else:
             passed += 1
-    print(f"{name}: {passed} passed, {expected} expected failure(s), "
+    print(f"{name}: {len(cases)} tests: {passed} passed, {expected} expected failure(s), "
           f"{len(problems)} problem(s)")
     return problems
 
