@@ -46,19 +46,29 @@ fn samples(values: &[f32], dim: usize, allow_missing: bool) -> somkit::Result<Sa
     }
 }
 
-/// Refuses a sample with an infinite component, or a NaN unless `allow_missing`.
+/// Refuses a sample with an infinite component, a NaN unless `allow_missing`, or a finite
+/// component beyond `somkit::data::max_magnitude(x.len())`, where squared distances could
+/// overflow.
 fn check_sample(x: &[f32], allow_missing: bool) -> PyResult<()> {
+    let bound = somkit::data::max_magnitude(x.len());
     let bad = x
         .iter()
-        .position(|v| v.is_infinite() || (v.is_nan() && !allow_missing));
+        .position(|v| v.abs() > bound || (v.is_nan() && !allow_missing));
     match bad {
         None => Ok(()),
         Some(c) if x[c].is_nan() => Err(SomkitError::new_err(format!(
             "x has a missing value (NaN) at component {c}; pass allow_missing=True to skip \
              missing components"
         ))),
-        Some(c) => Err(SomkitError::new_err(format!(
+        Some(c) if x[c].is_infinite() => Err(SomkitError::new_err(format!(
             "x has an infinite value at component {c}"
+        ))),
+        Some(c) => Err(SomkitError::new_err(format!(
+            "x has the value {:e} at component {c}, beyond ±{bound:e}, the largest magnitude \
+             for data of dimension {} (squared distances must stay finite in float32): \
+             rescale the data",
+            x[c],
+            x.len()
         ))),
     }
 }

@@ -62,6 +62,21 @@ pub enum AssignError {
         /// Its y coordinate.
         y: f64,
     },
+    /// A coordinate is finite but beyond ±[`crate::point::COORDINATE_BOUND`], where squared
+    /// distances could overflow.
+    #[error("{role} {index} has the coordinate {axis} = {value:e}, beyond ±{bound:e}, the largest coordinate magnitude (squared distances must stay finite in f64): rescale the coordinates")]
+    CoordinateOutOfRange {
+        /// Robot or target.
+        role: Role,
+        /// Index of the point.
+        index: usize,
+        /// `'x'` or `'y'`.
+        axis: char,
+        /// The coordinate.
+        value: f64,
+        /// The bound, [`crate::point::COORDINATE_BOUND`].
+        bound: f64,
+    },
     /// The demand list does not have one entry per target.
     #[error("{demands} demands were given for {targets} targets: one per target is needed")]
     DemandCountMismatch {

@@ -67,11 +67,11 @@ impl Generator {
 
     /// Checks the parameters.
     pub fn check(&self) -> Result<()> {
-        if !(self.side.is_finite() && self.side > 0.0) {
+        if !(self.side > 0.0 && self.side <= crate::point::COORDINATE_BOUND) {
             return Err(AssignError::InvalidParameter {
                 name: "side",
-                value: self.side.to_string(),
-                reason: "must be finite and positive",
+                value: format!("{:e}", self.side),
+                reason: "must be positive and at most 1e100, the largest coordinate magnitude",
             });
         }
         if let Layout::Clustered { clusters, spread } = self.layout {

@@ -10,12 +10,13 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{AssignError, Result, Role};
-use crate::point::Point;
+use crate::point::{check_points, Point};
 
 /// K robots and M targets in the plane, with optional target demands n_j.
 ///
 /// Coordinates are checked when the instance is built: there is at least one robot and one
-/// target and every coordinate is finite. Whether the instance can be solved with one
+/// target and every coordinate is finite and within ±[`crate::point::COORDINATE_BOUND`]
+/// (10¹⁰⁰), so that every distance, and every sum of them, is finite. Whether the instance can be solved with one
 /// target per robot is checked by [`Instance::check_cover`], which every solver calls.
 ///
 /// ```
@@ -52,16 +53,8 @@ impl Instance {
         if targets.is_empty() {
             return Err(AssignError::NoTargets);
         }
-        for (role, points) in [(Role::Robot, &robots), (Role::Target, &targets)] {
-            if let Some((index, p)) = points.iter().enumerate().find(|(_, p)| !p.is_finite()) {
-                return Err(AssignError::NonFiniteCoordinate {
-                    role,
-                    index,
-                    x: p.x,
-                    y: p.y,
-                });
-            }
-        }
+        check_points(Role::Robot, &robots)?;
+        check_points(Role::Target, &targets)?;
         Ok(Instance {
             robots,
             targets,

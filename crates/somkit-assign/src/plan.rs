@@ -104,16 +104,8 @@ impl Problem {
         if robots.is_empty() {
             return Err(AssignError::NoRobots);
         }
-        for (role, points) in [(Role::Robot, &robots), (Role::Target, &targets)] {
-            if let Some((index, p)) = points.iter().enumerate().find(|(_, p)| !p.is_finite()) {
-                return Err(AssignError::NonFiniteCoordinate {
-                    role,
-                    index,
-                    x: p.x,
-                    y: p.y,
-                });
-            }
-        }
+        crate::point::check_points(Role::Robot, &robots)?;
+        crate::point::check_points(Role::Target, &targets)?;
         if need.len() != targets.len() {
             return Err(AssignError::DemandCountMismatch {
                 demands: need.len(),

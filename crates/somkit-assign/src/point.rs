@@ -2,6 +2,17 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::error::{AssignError, Result, Role};
+
+/// The largest coordinate magnitude of a robot, target or waypoint: 10¹⁰⁰.
+///
+/// Costs are f64 distances, √(dx² + dy²). Within ±10¹⁰⁰ a distance is at most 2.9·10¹⁰⁰
+/// and its square at most 8·10²⁰⁰, so any sum of up to 10¹⁰⁰ of either stays far below
+/// `f64::MAX` (1.8·10³⁰⁸): no cost, total, price of the exact solver, mean, variance or
+/// square of a total can overflow. Instances, scenarios and problems refuse a coordinate
+/// beyond the bound when they are built, with [`AssignError::CoordinateOutOfRange`].
+pub const COORDINATE_BOUND: f64 = 1e100;
+
 /// A point (or vector) of the 2-D plane.
 ///
 /// In JSON a point is written as a pair `[x, y]`.
@@ -44,6 +55,46 @@ impl Point {
     pub fn is_finite(self) -> bool {
         self.x.is_finite() && self.y.is_finite()
     }
+
+    /// Checks that both coordinates are finite and within ±[`COORDINATE_BOUND`]; the error
+    /// names `role`, `index`, the coordinate and the bound.
+    ///
+    /// ```
+    /// use somkit_assign::{Point, Role};
+    /// assert!(Point::new(0.0, -1e100).check(Role::Robot, 0).is_ok());
+    /// let e = Point::new(0.0, 1e155).check(Role::Robot, 3).unwrap_err();
+    /// assert!(e.to_string().starts_with("robot 3 has the coordinate y = 1e155, beyond ±1e100"));
+    /// ```
+    pub fn check(self, role: Role, index: usize) -> Result<()> {
+        if !self.is_finite() {
+            return Err(AssignError::NonFiniteCoordinate {
+                role,
+                index,
+                x: self.x,
+                y: self.y,
+            });
+        }
+        for (axis, value) in [('x', self.x), ('y', self.y)] {
+            if value.abs() > COORDINATE_BOUND {
+                return Err(AssignError::CoordinateOutOfRange {
+                    role,
+                    index,
+                    axis,
+                    value,
+                    bound: COORDINATE_BOUND,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Checks every point of `points` with [`Point::check`].
+pub fn check_points(role: Role, points: &[Point]) -> Result<()> {
+    points
+        .iter()
+        .enumerate()
+        .try_for_each(|(index, p)| p.check(role, index))
 }
 
 impl From<[f64; 2]> for Point {

@@ -8,6 +8,7 @@ mod kmneuron;
 mod mtsp;
 mod mtsp_data;
 mod mtsp_published;
+mod numeric_range;
 mod random;
 mod roles;
 mod routing;

@@ -191,6 +191,16 @@ impl InputSpec {
                 "bad values in {}: sample {row}, feature {col} (both counted from 0) is NaN, a missing value; give --allow-missing to train with missing values",
                 self.path.display()
             ),
+            SomError::ValueOutOfRange {
+                row,
+                col,
+                value,
+                bound,
+                dim,
+            } => anyhow!(
+                "bad values in {}: sample {row}, feature {col} (both counted from 0) is {value:e}, beyond ±{bound:e}, the largest magnitude for data of dimension {dim} (squared distances must stay finite in f32); rescale the data",
+                self.path.display()
+            ),
             e => anyhow::Error::new(e).context(format!("bad values in {}", self.path.display())),
         })
     }
@@ -228,8 +238,12 @@ impl InstanceArgs {
             (Some(path), _) => read_instance(path),
             (None, Some(km)) => {
                 let (k, m) = (km[0], km[1]);
-                if !(self.side.is_finite() && self.side > 0.0) {
-                    bail!("--side must be a positive number, not {}", self.side);
+                if !(self.side > 0.0 && self.side <= somkit_assign::point::COORDINATE_BOUND) {
+                    bail!(
+                        "--side must be a positive number of at most 1e100 (the largest \
+                         coordinate magnitude), not {}",
+                        self.side
+                    );
                 }
                 Generator::new(k, m)
                     .side(self.side)

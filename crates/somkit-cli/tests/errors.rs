@@ -28,6 +28,12 @@ struct Case {
     message: &'static str,
 }
 
+/// D1's instance: a robot at y = 1e155, whose squared distances overflow f64.
+const D1_INSTANCE: &str = r#"{"robots": [[0,1e155],[1,1]], "targets": [[0.5,0.5],[0.1,0.9]]}"#;
+
+/// D4's data: finite f32 values whose squared distances overflow f32.
+const BIG20_CSV: &str = "x,y\n1e20,-1e20\n-1e20,1e20\n2e20,2e20\n-2e20,0\n0,1e20\n";
+
 /// A small three-column data file every case can use.
 const GOOD_CSV: &str = "r,g,b\n0.1,0.2,0.3\n0.4,0.5,0.6\n0.9,0.8,0.7\n";
 
@@ -360,6 +366,50 @@ fn cases() -> Vec<Case> {
             code: 1,
             message: "somkit: error: cannot resume: out/checkpoint.som does not match out/checkpoint.json (its CRC-32 differs from the one recorded)",
         },
+        Case {
+            test: "d1_exact_huge_coordinates",
+            input: "a coordinate whose squared distances overflow f64 (`b.json`: a robot at `[0, 1e155]`)",
+            fixture: |d| drop(write(d, "b.json", D1_INSTANCE)),
+            args: &["assign", "--instance", "b.json", "--method", "exact", "--out", "out"],
+            code: 1,
+            message: "somkit: error: bad instance file b.json: robot 0 has the coordinate y = 1e155, beyond ±1e100, the largest coordinate magnitude (squared distances must stay finite in f64): rescale the coordinates",
+        },
+        Case {
+            test: "d4_f32_overflowing_data",
+            input: "finite data whose f32 squared distances overflow (`big20.csv`: values of ±1e20 and ±2e20)",
+            fixture: |d| drop(write(d, "big20.csv", BIG20_CSV)),
+            args: &["train", "--input", "big20.csv", "--rows", "2", "--cols", "2", "--init", "samples", "--no-pictures", "--out", "out"],
+            code: 1,
+            message: "somkit: error: bad values in big20.csv: sample 0, feature 0 (both counted from 0) is 1e20, beyond ±1.6e18, the largest magnitude for data of dimension 2 (squared distances must stay finite in f32); rescale the data",
+        },
+        Case {
+            test: "d4_f32_overflowing_data_mapped",
+            input: "`map` of data beyond the range onto a model (`big.csv`: `1e20` in a 3-column file)",
+            fixture: |d| {
+                let model = model_bytes(d);
+                std::fs::write(d.join("model.som"), model).unwrap();
+                write(d, "big.csv", "r,g,b\n0.1,0.2,0.3\n0.4,1e20,0.6\n");
+            },
+            args: &["map", "--model", "model.som", "--input", "big.csv", "--out", "out"],
+            code: 1,
+            message: "somkit: error: bad values in big.csv: sample 1, feature 1 (both counted from 0) is 1e20, beyond ±1.3e18, the largest magnitude for data of dimension 3 (squared distances must stay finite in f32); rescale the data",
+        },
+        Case {
+            test: "d4_constant_init_beyond_the_range",
+            input: "a constant initial weight beyond the range (`--init-value 1e30`)",
+            fixture: good_csv,
+            args: &["train", "--input", "good.csv", "--rows", "2", "--cols", "2", "--init", "constant", "--init-value", "1e30", "--no-pictures", "--out", "out"],
+            code: 1,
+            message: "somkit: error: cannot initialise the map: constant init: unit 0, component 0 is 1e30, but every weight must be finite and within ±1.3e18, the largest magnitude for maps of dimension 3",
+        },
+        Case {
+            test: "d6_data_at_the_f32_limit",
+            input: "finite data at the f32 limit (`e.csv`: `3e38,3e38` / `-3e38,-3e38`) with a small learning rate",
+            fixture: |d| drop(write(d, "e.csv", "x,y\n3e38,3e38\n-3e38,-3e38\n")),
+            args: &["train", "--input", "e.csv", "--rows", "1", "--cols", "2", "--lr", "0.0001", "--init", "samples", "--out", "out"],
+            code: 1,
+            message: "somkit: error: bad values in e.csv: sample 0, feature 0 (both counted from 0) is 3e38, beyond ±1.6e18, the largest magnitude for data of dimension 2 (squared distances must stay finite in f32); rescale the data",
+        },
     ]
 }
 
@@ -463,6 +513,11 @@ case_tests! {
     resume_without_a_checkpoint
     resume_with_other_settings
     resume_from_a_corrupted_checkpoint
+    d1_exact_huge_coordinates
+    d4_f32_overflowing_data
+    d4_f32_overflowing_data_mapped
+    d4_constant_init_beyond_the_range
+    d6_data_at_the_f32_limit
 }
 
 /// The Markdown table of the cases.

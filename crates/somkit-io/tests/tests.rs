@@ -8,4 +8,5 @@ mod format;
 mod idx;
 mod mnist;
 mod npy;
+mod numeric_range;
 mod roundtrip;

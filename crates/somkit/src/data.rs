@@ -10,9 +10,47 @@
 //! let bad = [0.0, f32::NAN];
 //! assert!(Samples::new(&bad, 2).is_err());
 //! assert_eq!(Samples::with_missing(&bad, 2).unwrap().missing_rows(), &[0]);
+//! // So is a finite value too large for f32 squared distances in this dimension.
+//! assert_eq!(somkit::data::max_magnitude(2), 1.6e18);
+//! assert!(Samples::new(&[1e20, 0.0], 2).is_err());
 //! ```
+//!
+//! # The numeric range
+//!
+//! Distances are computed in `f32`, the type of the data, to keep the kernels fast. A
+//! squared distance of two vectors of dimension D whose components lie within ±B is at
+//! most 4·D·B², so every data value and every codebook weight must lie within
+//! [`max_magnitude`]`(D)` = √(`f32::MAX` / (64·D)), rounded down to two significant digits
+//! (1.6e18 for D = 2, 1.3e18 for D = 3, 8.2e16 for D = 784). Then every squared distance,
+//! norm and dot product of the best-matching-unit search stays at most `f32::MAX`/16, so a
+//! weight may also wander a little beyond the bound during an epoch without overflow.
+//! The check is made once, where data enter ([`Samples::new`], [`Samples::with_missing`])
+//! and where a codebook is made ([`crate::Som::new`]); the kernels do not check again.
 
 use crate::error::{Result, SomError};
+
+/// The largest magnitude of a data value or codebook weight in dimension `dim`:
+/// √(`f32::MAX` / (64·`dim`)), rounded down to two significant digits (see the
+/// [module documentation](self)). `dim` 0 is treated as 1.
+///
+/// ```
+/// use somkit::data::max_magnitude;
+/// assert_eq!(max_magnitude(1), 2.3e18);
+/// assert_eq!(max_magnitude(3), 1.3e18);
+/// assert_eq!(max_magnitude(784), 8.2e16);
+/// ```
+pub fn max_magnitude(dim: usize) -> f32 {
+    let exact = (f32::MAX as f64 / (64.0 * dim.max(1) as f64)).sqrt();
+    let unit = 10f64.powi(exact.log10().floor() as i32 - 1);
+    let rounded = (exact / unit).floor() * unit;
+    // The nearest f32 of a two-digit decimal may lie just above it; step down if so.
+    let b = rounded as f32;
+    if b as f64 > exact {
+        b.next_down()
+    } else {
+        b
+    }
+}
 
 /// Whether NaN values are an error or are treated as missing components.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -35,15 +73,26 @@ pub struct Samples<'a> {
 
 impl<'a> Samples<'a> {
     /// Checks `values` (row-major, `dim` columns): not empty, a whole number of rows,
-    /// every value finite.
+    /// every value finite and within [`max_magnitude`]`(dim)`.
     pub fn new(values: &'a [f32], dim: usize) -> Result<Samples<'a>> {
         check_shape(values, dim)?;
-        if let Some(pos) = values.iter().position(|v| !v.is_finite()) {
+        let bound = max_magnitude(dim);
+        // One comparison per value: NaN, ±inf and finite values beyond the bound all fail
+        // `|v| <= bound`; only then is the cause told apart.
+        if let Some(pos) = values.iter().position(|v| !(v.abs() <= bound)) {
             let (row, col) = (pos / dim, pos % dim);
             return Err(if values[pos].is_nan() {
                 SomError::MissingValue { row, col }
-            } else {
+            } else if values[pos].is_infinite() {
                 SomError::InfiniteValue { row, col }
+            } else {
+                SomError::ValueOutOfRange {
+                    row,
+                    col,
+                    value: values[pos],
+                    bound,
+                    dim,
+                }
             });
         }
         Ok(Samples {
@@ -53,10 +102,12 @@ impl<'a> Samples<'a> {
         })
     }
 
-    /// Checks `values` allowing NaN as a missing component (infinities are still errors,
-    /// and so is a row with every component missing).
+    /// Checks `values` allowing NaN as a missing component (infinities and values beyond
+    /// [`max_magnitude`]`(dim)` are still errors, and so is a row with every component
+    /// missing).
     pub fn with_missing(values: &'a [f32], dim: usize) -> Result<Samples<'a>> {
         check_shape(values, dim)?;
+        let bound = max_magnitude(dim);
         let mut missing_rows = Vec::new();
         for (row, x) in values.chunks_exact(dim).enumerate() {
             let mut missing = 0;
@@ -65,6 +116,14 @@ impl<'a> Samples<'a> {
                     missing += 1;
                 } else if v.is_infinite() {
                     return Err(SomError::InfiniteValue { row, col });
+                } else if v.abs() > bound {
+                    return Err(SomError::ValueOutOfRange {
+                        row,
+                        col,
+                        value: *v,
+                        bound,
+                        dim,
+                    });
                 }
             }
             if missing == dim {
@@ -176,5 +235,43 @@ mod tests {
             Samples::with_missing(&v, 2).unwrap_err(),
             SomError::AllMissing { row: 0 }
         );
+    }
+
+    #[test]
+    fn values_beyond_the_bound_name_value_bound_and_place() {
+        let b = max_magnitude(2);
+        let v = [0.0, 1.0, -b, b, 3e38, 0.0];
+        let err = SomError::ValueOutOfRange {
+            row: 2,
+            col: 0,
+            value: 3e38,
+            bound: b,
+            dim: 2,
+        };
+        assert_eq!(Samples::new(&v, 2).unwrap_err(), err);
+        assert_eq!(Samples::with_missing(&v, 2).unwrap_err(), err);
+        assert!(Samples::new(&v[..4], 2).is_ok());
+        assert!(Samples::with_missing(&[f32::NAN, -b], 2).is_ok());
+        assert_eq!(
+            err.to_string(),
+            "the value 3e38 at row 2, column 0 is beyond ±1.6e18, the largest magnitude \
+             for data of dimension 2 (squared distances must stay finite in f32): rescale \
+             the data"
+        );
+    }
+
+    #[test]
+    fn the_bound_keeps_squared_distances_finite() {
+        for dim in [1, 2, 3, 10, 784, 100_000, 1 << 30, usize::MAX] {
+            let b = max_magnitude(dim) as f64;
+            assert!(
+                b > 0.0 && 4.0 * dim as f64 * b * b <= f32::MAX as f64 / 16.0,
+                "{dim}"
+            );
+            // Two significant digits: at most 11 % below the exact value.
+            let exact = (f32::MAX as f64 / (64.0 * dim as f64)).sqrt();
+            assert!(b >= 0.89 * exact, "{dim}: {b} against {exact}");
+        }
+        assert_eq!(max_magnitude(0), max_magnitude(1));
     }
 }

@@ -48,6 +48,38 @@ pub enum SomError {
         /// Column (feature) index.
         col: usize,
     },
+    /// A value is finite but too large for f32 squared distances in this dimension (see
+    /// [`crate::data::max_magnitude`]).
+    #[error("the value {value:e} at row {row}, column {col} is beyond ±{bound:e}, the largest magnitude for data of dimension {dim} (squared distances must stay finite in f32): rescale the data")]
+    ValueOutOfRange {
+        /// Row (sample) index.
+        row: usize,
+        /// Column (feature) index.
+        col: usize,
+        /// The value.
+        value: f32,
+        /// The bound, [`crate::data::max_magnitude`]`(dim)`.
+        bound: f32,
+        /// The dimension of the data.
+        dim: usize,
+    },
+    /// A codebook weight is not finite or beyond the bound of its dimension (see
+    /// [`crate::data::max_magnitude`]).
+    #[error("{what}: unit {unit}, component {component} is {value:e}, but every weight must be finite and within ±{bound:e}, the largest magnitude for maps of dimension {dim}")]
+    WeightOutOfRange {
+        /// Where the codebook comes from ("codebook", "constant init", "pca init", ...).
+        what: &'static str,
+        /// The unit.
+        unit: usize,
+        /// The component.
+        component: usize,
+        /// The weight.
+        value: f32,
+        /// The bound, [`crate::data::max_magnitude`]`(dim)`.
+        bound: f32,
+        /// The dimension of the map.
+        dim: usize,
+    },
     /// A sample has every component missing.
     #[error("row {row} has every component missing")]
     AllMissing {
@@ -113,14 +145,22 @@ pub enum SomError {
         /// Number of samples.
         samples: usize,
     },
-    /// Training drove a weight to infinity or NaN (a learning rate too large for the
-    /// neighbourhood, such as a mexican hat pushing units away without bound).
-    #[error("training diverged in epoch {epoch}: unit {unit} has a non-finite weight; lower the learning rate (a mexican hat with a large learning rate pushes units away without bound)")]
+    /// Training drove a weight to infinity, NaN or beyond the bound of the dimension (a
+    /// learning rate too large for the neighbourhood, such as a mexican hat pushing units
+    /// away without bound). Data within the bound cannot cause it with a gaussian, bubble
+    /// or triangle neighbourhood and a learning rate of at most 1.
+    #[error("training diverged in epoch {epoch}: unit {unit} has the weight {value:e}, beyond ±{bound:e} (the largest magnitude for dimension {dim}); lower the learning rate (a mexican hat with a large learning rate pushes units away without bound)")]
     Diverged {
-        /// The epoch (1-based) after which the codebook was not finite.
+        /// The epoch (1-based) after which the codebook was out of range.
         epoch: usize,
-        /// The first unit with a non-finite weight.
+        /// The first unit with a weight out of range.
         unit: usize,
+        /// That weight.
+        value: f32,
+        /// The bound, [`crate::data::max_magnitude`]`(dim)`.
+        bound: f32,
+        /// The dimension of the map.
+        dim: usize,
     },
     /// A map has no labelled unit, so it cannot classify.
     #[error("no unit of the map carries a label: train label votes before classifying")]

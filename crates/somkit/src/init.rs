@@ -38,6 +38,8 @@ pub enum Init {
     Samples,
     /// The plane of the two leading principal components, spanned over the grid and scaled
     /// by the square roots of their eigenvalues; a 1-D map uses the first component only.
+    /// A weight beyond [`crate::data::max_magnitude`] (possible only for data within a
+    /// factor 2.5 of that bound) is clamped to it.
     Pca,
 }
 
@@ -62,9 +64,7 @@ impl Som {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         match init {
             Init::Constant(v) => {
-                if !v.is_finite() {
-                    return Err(SomError::param("constant init", v, "must be finite"));
-                }
+                crate::som::check_weights("constant init", &[*v], dim)?;
                 codebook.fill(*v);
             }
             Init::ConstantVector(v) => {
@@ -75,13 +75,7 @@ impl Som {
                         found: v.len(),
                     });
                 }
-                if v.iter().any(|x| !x.is_finite()) {
-                    return Err(SomError::param(
-                        "constant init vector",
-                        format!("{v:?}"),
-                        "must be finite",
-                    ));
-                }
+                crate::som::check_weights("constant init vector", v, dim)?;
                 for w in codebook.chunks_exact_mut(dim) {
                     w.copy_from_slice(v);
                 }
@@ -382,14 +376,13 @@ fn pca_init(grid: Grid, data: &Samples, codebook: &mut [f32]) -> Result<()> {
             w[c] = value as f32;
         }
     }
-    if codebook.iter().any(|v| !v.is_finite()) {
-        return Err(SomError::param(
-            "pca init",
-            "non-finite",
-            "the data's principal components are not finite",
-        ));
+    // Data within the bound give weights within 1 + √2 times it (|mean| ≤ B, √λ ≤ B);
+    // squared distances stay finite there, but the codebook keeps to the bound.
+    let bound = crate::data::max_magnitude(dim) as f64;
+    for w in codebook.iter_mut() {
+        *w = (*w as f64).clamp(-bound, bound) as f32;
     }
-    Ok(())
+    crate::som::check_weights("pca init", codebook, dim)
 }
 
 #[cfg(test)]

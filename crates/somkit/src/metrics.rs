@@ -101,9 +101,16 @@ impl Som {
             counts[j] += 1.0;
         }
         let won: Vec<usize> = (0..units).filter(|&j| counts[j] > 0.0).collect();
-        let s32: Vec<f32> = won
+        // The means Sⱼ/nⱼ lie within the data's range, where f32 dot products with the
+        // codebook cannot overflow (the sums themselves could); the count comes back in f64.
+        let m32: Vec<f32> = won
             .iter()
-            .flat_map(|&j| sums[j * dim..(j + 1) * dim].iter().map(|v| *v as f32))
+            .flat_map(|&j| {
+                let n = counts[j];
+                sums[j * dim..(j + 1) * dim]
+                    .iter()
+                    .map(move |v| (*v / n) as f32)
+            })
             .collect();
         let w = self.codebook();
         let w2: Vec<f64> = w
@@ -116,12 +123,12 @@ impl Som {
             .par_iter()
             .enumerate()
             .map(|(row, &j)| {
-                let s_j = &s32[row * dim..(row + 1) * dim];
+                let m_j = &m32[row * dim..(row + 1) * dim];
                 let mut acc = 0f64;
                 grid.for_each_within(j, radius, |k, d2| {
                     let h = neighbourhood.weight_sq(d2, sigma);
                     if h != 0.0 {
-                        let dot = kernels::dot(s_j, &w[k * dim..(k + 1) * dim]) as f64;
+                        let dot = counts[j] * kernels::dot(m_j, &w[k * dim..(k + 1) * dim]) as f64;
                         acc += h * (sq[j] - 2.0 * dot + counts[j] * w2[k]);
                     }
                 });

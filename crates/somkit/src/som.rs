@@ -23,6 +23,24 @@ use crate::labels::LabelVotes;
 /// The largest codebook [`Som::new`] will allocate, in bytes, unless told otherwise.
 pub const DEFAULT_MEMORY_LIMIT: u128 = 16 << 30;
 
+/// Fails with [`SomError::WeightOutOfRange`] (naming `what`) for the first weight of
+/// `codebook` (row-major, `dim` columns) that is not finite or beyond
+/// [`crate::data::max_magnitude`]`(dim)`.
+pub(crate) fn check_weights(what: &'static str, codebook: &[f32], dim: usize) -> Result<()> {
+    let bound = crate::data::max_magnitude(dim);
+    match codebook.iter().position(|v| !(v.abs() <= bound)) {
+        None => Ok(()),
+        Some(pos) => Err(SomError::WeightOutOfRange {
+            what,
+            unit: pos / dim,
+            component: pos % dim,
+            value: codebook[pos],
+            bound,
+            dim,
+        }),
+    }
+}
+
 /// A self-organizing map.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Som {
@@ -34,7 +52,8 @@ pub struct Som {
 }
 
 impl Som {
-    /// A map with the given codebook (`grid.len() × dim` values, row-major, finite).
+    /// A map with the given codebook (`grid.len() × dim` values, row-major, each finite and
+    /// within [`crate::data::max_magnitude`]`(dim)`).
     pub fn new(grid: Grid, dim: usize, codebook: Vec<f32>) -> Result<Self> {
         if dim == 0 {
             return Err(SomError::ZeroDimension);
@@ -47,18 +66,7 @@ impl Som {
                 found: codebook.len(),
             });
         }
-        if let Some(pos) = codebook.iter().position(|v| !v.is_finite()) {
-            return Err(SomError::param(
-                "codebook",
-                format!(
-                    "unit {} component {} = {}",
-                    pos / dim,
-                    pos % dim,
-                    codebook[pos]
-                ),
-                "every weight must be finite",
-            ));
-        }
+        check_weights("codebook", &codebook, dim)?;
         Ok(Som {
             grid,
             dim,

@@ -145,6 +145,7 @@ pub fn solve(m: &CostMatrix) -> LapSolution {
 /// times n entries stay finite.
 pub(crate) fn solve_square(n: usize, c: &[f64]) -> Vec<usize> {
     debug_assert_eq!(c.len(), n * n);
+    debug_assert!(c.iter().all(|v| v.is_finite()), "non-finite cost");
     if n == 0 {
         return Vec::new();
     }

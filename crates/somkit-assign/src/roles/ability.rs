@@ -415,16 +415,7 @@ fn check_levels(owner: &'static str, index: usize, levels: &[f64], n: usize) -> 
 }
 
 fn check_point(role: Role, index: usize, p: Point) -> Result<()> {
-    if p.is_finite() {
-        Ok(())
-    } else {
-        Err(AssignError::NonFiniteCoordinate {
-            role,
-            index,
-            x: p.x,
-            y: p.y,
-        })
-    }
+    p.check(role, index)
 }
 
 fn finite(name: &'static str, v: f64) -> Result<()> {

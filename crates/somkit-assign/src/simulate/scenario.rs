@@ -271,16 +271,8 @@ impl Scenario {
         if self.total_targets() == 0 {
             return Err(AssignError::NoTargets);
         }
-        for (role, points) in [(Role::Robot, &self.robots), (Role::Target, &self.targets)] {
-            if let Some((index, p)) = points.iter().enumerate().find(|(_, p)| !p.is_finite()) {
-                return Err(AssignError::NonFiniteCoordinate {
-                    role,
-                    index,
-                    x: p.x,
-                    y: p.y,
-                });
-            }
-        }
+        crate::point::check_points(Role::Robot, &self.robots)?;
+        crate::point::check_points(Role::Target, &self.targets)?;
         if let Some(d) = &self.demands {
             if d.len() != self.targets.len() {
                 return Err(AssignError::DemandCountMismatch {
@@ -335,14 +327,7 @@ impl Scenario {
                 Event::NewTarget {
                     position, demand, ..
                 } => {
-                    if !position.is_finite() {
-                        return Err(AssignError::NonFiniteCoordinate {
-                            role: Role::Target,
-                            index: next_target,
-                            x: position.x,
-                            y: position.y,
-                        });
-                    }
+                    position.check(Role::Target, next_target)?;
                     if *demand == 0 {
                         return Err(AssignError::ZeroDemand {
                             target: next_target,

@@ -204,13 +204,19 @@ impl TrainConfig {
 }
 
 impl Som {
-    /// Fails with [`SomError::Diverged`] when a weight is no longer finite.
+    /// Fails with [`SomError::Diverged`] when a weight is no longer finite or has left
+    /// [`crate::data::max_magnitude`]: the codebook must stay where squared distances are
+    /// finite.
     fn check_finite(&self, epoch: usize) -> Result<()> {
-        match self.codebook().iter().position(|w| !w.is_finite()) {
+        let bound = crate::data::max_magnitude(self.dim());
+        match self.codebook().iter().position(|w| !(w.abs() <= bound)) {
             None => Ok(()),
             Some(pos) => Err(SomError::Diverged {
                 epoch,
                 unit: pos / self.dim(),
+                value: self.codebook()[pos],
+                bound,
+                dim: self.dim(),
             }),
         }
     }
