@@ -192,6 +192,8 @@ impl Instance {
     /// # Ok::<(), somkit_assign::AssignError>(())
     /// ```
     pub fn from_json(text: &str) -> Result<Self> {
+        // A byte-order mark, as some editors write, is not part of the JSON.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let file: InstanceFile = serde_json::from_str(text).map_err(|e| AssignError::Parse {
             format: "JSON",
             line: e.line(),

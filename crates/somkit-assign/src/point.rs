@@ -23,7 +23,7 @@ pub const COORDINATE_BOUND: f64 = 1e100;
 /// assert_eq!(d, 5.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(from = "[f64; 2]", into = "[f64; 2]")]
+#[serde(try_from = "Vec<f64>", into = "[f64; 2]")]
 pub struct Point {
     /// Horizontal coordinate.
     pub x: f64,
@@ -100,6 +100,21 @@ pub fn check_points(role: Role, points: &[Point]) -> Result<()> {
 impl From<[f64; 2]> for Point {
     fn from(p: [f64; 2]) -> Self {
         Point::new(p[0], p[1])
+    }
+}
+
+/// A JSON point: exactly two numbers, else an error that says how many there are.
+impl TryFrom<Vec<f64>> for Point {
+    type Error = String;
+
+    fn try_from(v: Vec<f64>) -> Result<Self, String> {
+        match v[..] {
+            [x, y] => Ok(Point::new(x, y)),
+            _ => Err(format!(
+                "a point is [x, y], two numbers, but this one has {}",
+                v.len()
+            )),
+        }
     }
 }
 

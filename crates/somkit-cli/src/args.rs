@@ -68,7 +68,7 @@ pub struct InputArgs {
     #[arg(long, value_name = "FILE")]
     pub input: PathBuf,
     /// CSV column holding the labels, by header name or 0-based index.
-    #[arg(long, value_name = "COL")]
+    #[arg(allow_negative_numbers = true, long, value_name = "COL")]
     pub labels: Option<String>,
     /// IDX file holding one label per sample (for IDX inputs such as MNIST).
     #[arg(long, value_name = "FILE")]
@@ -76,9 +76,10 @@ pub struct InputArgs {
     /// Whether the CSV file starts with a header row.
     #[arg(long, value_enum, default_value_t = HeaderArg::Auto)]
     pub header: HeaderArg,
-    /// CSV delimiter (one character; `tab` for a tab).
-    #[arg(long, value_name = "CHAR", default_value = ",")]
-    pub delimiter: String,
+    /// CSV delimiter: one ASCII character, or `tab` (default: a tab for `.tsv` files, else a
+    /// comma).
+    #[arg(allow_negative_numbers = true, long, value_name = "CHAR")]
+    pub delimiter: Option<String>,
     /// Keep IDX bytes as 0–255 instead of scaling them to [0, 1].
     #[arg(long)]
     pub raw_bytes: bool,
@@ -105,20 +106,14 @@ pub struct InputSpec {
 impl InputArgs {
     /// Checks the flags (file exists, format known, delimiter one byte).
     pub fn spec(&self) -> Result<InputSpec> {
-        if !self.input.is_file() {
-            bail!("input file {} does not exist", self.input.display());
-        }
+        check_input_file(&self.input)?;
         let format = Format::from_path(&self.input).with_context(|| {
             format!(
                 "cannot tell the format of {}: the name must end in .csv, .tsv, .npy, .idx, ubyte or .gz",
                 self.input.display()
             )
         })?;
-        let delimiter = match self.delimiter.as_str() {
-            "tab" | "\\t" => b'\t',
-            d if d.len() == 1 => d.as_bytes()[0],
-            d => bail!("--delimiter must be one character (or `tab`), not {d:?}"),
-        };
+        let delimiter = delimiter(self.delimiter.as_deref(), &self.input)?;
         let header = match self.header {
             HeaderArg::Auto => Header::Auto,
             HeaderArg::Yes => Header::Present,
@@ -126,8 +121,10 @@ impl InputArgs {
         };
         let mut csv = CsvOptions::new().header(header).delimiter(delimiter);
         if let Some(col) = &self.labels {
-            if format != Format::Csv {
-                bail!("--labels names a CSV column; for IDX data give --label-file");
+            match format {
+                Format::Csv => {}
+                Format::Idx => bail!("--labels names a CSV column; for IDX data give --label-file"),
+                Format::Npy => bail!("--labels names a CSV column, and an NPY file holds numbers only: to train with labels, give the data as CSV with a label column (--labels COL) or as IDX with a --label-file"),
             }
             csv = match col.parse::<usize>() {
                 Ok(i) => csv.label_index(i),
@@ -135,8 +132,10 @@ impl InputArgs {
             };
         }
         if let Some(f) = &self.label_file {
-            if format != Format::Idx {
-                bail!("--label-file is for IDX data; for CSV give --labels COL");
+            match format {
+                Format::Idx => {}
+                Format::Csv => bail!("--label-file is for IDX data; for CSV give --labels COL"),
+                Format::Npy => bail!("--label-file is for IDX data, and an NPY file holds numbers only: to train with labels, give the data as CSV with a label column (--labels COL) or as IDX with a --label-file"),
             }
             if !f.is_file() {
                 bail!("label file {} does not exist", f.display());
@@ -175,6 +174,8 @@ impl InputSpec {
                 matches!(e.kind(), LoadErrorKind::NotANumber { .. }) && !self.wants_labels;
             let hint = if first_line && self.header == HeaderArg::No {
                 " (line 1 looks like a header: give --header yes, or leave out --header no)"
+            } else if matches!(e.kind(), LoadErrorKind::IdxScaleNotU8 { .. }) {
+                " (give --raw-bytes to load the values as they are, unscaled)"
             } else if text_column {
                 " (a text column? name it with --labels COL)"
             } else {
@@ -206,6 +207,45 @@ impl InputSpec {
     }
 }
 
+/// Refuses an input that is not a regular file, naming what it is: missing, a folder, or
+/// a pipe or device (the loaders read a file by name, and tell its format by its name).
+fn check_input_file(path: &Path) -> Result<()> {
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_file() => Ok(()),
+        Ok(m) if m.is_dir() => bail!(
+            "input {} is a folder, not a file; give --input a data file",
+            path.display()
+        ),
+        Ok(_) => bail!(
+            "input {} is not a regular file (a pipe, a terminal or a device): somkit reads its data from a file, whose name tells the format; save the data to a file first, such as data.csv",
+            path.display()
+        ),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            bail!("input file {} does not exist", path.display())
+        }
+        Err(e) => Err(e).with_context(|| format!("cannot read input file {}", path.display())),
+    }
+}
+
+/// The CSV delimiter byte: `--delimiter` (one ASCII character, or `tab`), else a tab for a
+/// `.tsv` file and a comma for any other.
+fn delimiter(flag: Option<&str>, input: &Path) -> Result<u8> {
+    let Some(d) = flag else {
+        let name = input.to_string_lossy().to_ascii_lowercase();
+        let tsv = name.ends_with(".tsv") || name.ends_with(".tsv.gz");
+        return Ok(if tsv { b'\t' } else { b',' });
+    };
+    match d {
+        "tab" | "\\t" => Ok(b'\t'),
+        d if d.len() == 1 => Ok(d.as_bytes()[0]),
+        d if d.chars().count() == 1 => bail!(
+            "--delimiter must be one ASCII character (or `tab`), and {d:?} takes {} bytes in UTF-8",
+            d.len()
+        ),
+        d => bail!("--delimiter must be one character (or `tab`), not {d:?}"),
+    }
+}
+
 /// Loads a model with a clear error.
 pub fn load_model(path: &Path) -> Result<Som> {
     Som::load(path).with_context(|| format!("cannot load the model {}", path.display()))
@@ -227,7 +267,12 @@ pub struct InstanceArgs {
     #[arg(long, num_args = 2, value_names = ["K", "M"])]
     pub random: Option<Vec<usize>>,
     /// Side of the square a random instance is drawn in.
-    #[arg(long, default_value_t = 1.0, value_name = "S")]
+    #[arg(
+        allow_negative_numbers = true,
+        long,
+        default_value_t = 1.0,
+        value_name = "S"
+    )]
     pub side: f64,
 }
 
@@ -287,10 +332,10 @@ pub struct SomArgs {
     #[arg(long, value_enum, default_value_t = SomPreset::Paper)]
     pub preset: SomPreset,
     /// Learning rate beta (overrides the preset).
-    #[arg(long, value_name = "B")]
+    #[arg(allow_negative_numbers = true, long, value_name = "B")]
     pub beta: Option<f64>,
     /// Neighbourhood cut-off radius r between weights (overrides the preset).
-    #[arg(long, value_name = "R")]
+    #[arg(allow_negative_numbers = true, long, value_name = "R")]
     pub radius: Option<f64>,
     /// Maximum number of epochs (overrides the preset).
     #[arg(long, value_name = "N")]

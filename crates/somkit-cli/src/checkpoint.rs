@@ -108,10 +108,14 @@ pub fn save(out: &OutDir, settings: &Value, state: &EpochState<'_>) -> Result<()
         history: state.history.to_vec(),
     };
     let _both = crate::interrupt::writing();
-    out.write(CHECKPOINT_NEXT, &bytes)
+    // A checkpoint is not part of the run's outcome: it must outlast a run that stops.
+    out.write_now(CHECKPOINT_NEXT, &bytes)
         .context("cannot write the checkpoint")?;
-    out.write_json(CHECKPOINT_STATE, &saved)
-        .context("cannot write the checkpoint")?;
+    out.write_now(
+        CHECKPOINT_STATE,
+        crate::output::json_text(&saved).as_bytes(),
+    )
+    .context("cannot write the checkpoint")?;
     std::fs::rename(out.path(CHECKPOINT_NEXT), out.path(CHECKPOINT_MODEL))
         .context("cannot write the checkpoint")?;
     Ok(())
@@ -129,7 +133,7 @@ pub fn resume(out: &OutDir, settings: &Value) -> Result<(Som, Start)> {
         );
     }
     let state = read_state(&state_path)?;
-    remove_stale_temporaries(dir);
+    remove_stale_temporaries(&dir);
     if state.config_hash != config_hash(settings) {
         bail!(
             "cannot resume: the checkpoint in {} was made with other settings ({}); give the same settings, or train without --resume to start again",

@@ -13,6 +13,10 @@
 //!   temporary file that is renamed when complete ([`crate::output::write_atomic`]), so each
 //!   file is either complete under its final name or absent, and no temporary file is left.
 //!
+//! An exit at once also removes the folders registered with [`discard_on_exit`]: the
+//! staging folder of a run that has not committed its results
+//! ([`crate::output::OutDir::begin`]), so the output folder is left as it was.
+//!
 //! Without [`install`] (the library used from a test, say) signals keep their default
 //! action and [`requested`] is always `None`.
 
@@ -20,6 +24,7 @@ use std::cell::Cell;
 use std::fmt;
 use std::io::IsTerminal;
 use std::marker::PhantomData;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicI32, AtomicUsize, Ordering};
 use std::sync::{Condvar, Mutex, MutexGuard, Once, PoisonError};
 
@@ -35,6 +40,8 @@ static WRITES: Mutex<Writes> = Mutex::new(Writes {
     active: 0,
     exiting: false,
 });
+/// Folders to remove when a signal ends the process at once: (folder, only when empty).
+static DISCARD: Mutex<Vec<(PathBuf, bool)>> = Mutex::new(Vec::new());
 /// Signalled whenever a write finishes.
 static WRITE_DONE: Condvar = Condvar::new();
 
@@ -147,10 +154,35 @@ fn exit_now(signal: Signal) -> ! {
     while w.active > 0 {
         w = WRITE_DONE.wait(w).unwrap_or_else(PoisonError::into_inner);
     }
+    let discard = std::mem::take(&mut *DISCARD.lock().unwrap_or_else(PoisonError::into_inner));
+    for (dir, only_empty) in discard.iter().rev() {
+        let _ = if *only_empty {
+            std::fs::remove_dir(dir)
+        } else {
+            std::fs::remove_dir_all(dir)
+        };
+    }
     eprintln!(
         "somkit: error: interrupted by {signal}: stopped at once; every file written so far is complete"
     );
     std::process::exit(i32::from(signal.exit_code()));
+}
+
+/// Registers `dir` to be removed (with its content, or only when `only_empty` and it is
+/// empty) if a signal ends the process at once; later registrations are removed first.
+pub fn discard_on_exit(dir: &Path, only_empty: bool) {
+    DISCARD
+        .lock()
+        .unwrap_or_else(PoisonError::into_inner)
+        .push((dir.to_path_buf(), only_empty));
+}
+
+/// Withdraws the registrations of `dirs` ([`discard_on_exit`]).
+pub fn keep_on_exit(dirs: &[PathBuf]) {
+    DISCARD
+        .lock()
+        .unwrap_or_else(PoisonError::into_inner)
+        .retain(|(d, _)| !dirs.contains(d));
 }
 
 /// The signal received, if one asked the run to stop.

@@ -26,6 +26,7 @@ use std::collections::HashSet;
 use std::path::Path;
 
 use anyhow::{bail, Context, Result};
+use somkit::error::human_bytes;
 use somkit::{Grid, Init, Mode, Samples, SomError};
 
 use crate::training::TrainPlan;
@@ -154,15 +155,38 @@ pub fn check_training(
         classes: labels.map_or(0, |l| l.iter().collect::<HashSet<_>>().len()),
         pictures,
     };
-    let mut need = TrainingMemory::estimate(&shape);
-    need.epoch += extra.epoch;
-    need.init += extra.init;
+    let with_extra = |shape: &RunShape<'_>| {
+        let mut need = TrainingMemory::estimate(shape);
+        need.epoch += extra.epoch;
+        need.init += extra.init;
+        need
+    };
+    let need = with_extra(&shape);
     let limit = limit(plan.memory_limit);
+    let source = match plan.memory_limit {
+        Some(_) => "the limit is --memory-limit",
+        None => "the limit is 90 % of the available memory; see --memory-limit",
+    };
+    let by_samples = with_extra(&RunShape {
+        init: &Init::Samples,
+        ..shape
+    });
+    if need.total() > limit && plan.init == Init::Pca && by_samples.total() <= limit {
+        // The principal components are the peak, not the map: say so, and how to do without.
+        anyhow::bail!(
+            "not enough memory for the PCA initialisation ({source}): for {} samples of dimension {} it needs {} bytes ({}), mostly the {d} x {d} covariance, more than the limit of {limit} bytes ({}); --init samples (or uniform) trains the same map with {} bytes ({})",
+            shape.samples,
+            shape.dim,
+            need.total(),
+            human_bytes(need.total()),
+            human_bytes(limit),
+            by_samples.total(),
+            human_bytes(by_samples.total()),
+            d = shape.dim,
+        );
+    }
     need.check(&shape, limit)
-        .with_context(|| match plan.memory_limit {
-            Some(_) => "not enough memory for this map (the limit is --memory-limit)",
-            None => "not enough memory for this map (the limit is 90 % of the available memory; see --memory-limit)",
-        })?;
+        .with_context(|| format!("not enough memory for this map ({source})"))?;
     Ok(limit)
 }
 

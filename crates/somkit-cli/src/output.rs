@@ -1,15 +1,21 @@
-//! Writing results: atomic files, JSON, and the output folder.
+//! Writing results: atomic files, JSON, and the output folder ([`OutDir`]: one run, one
+//! outcome).
 //!
 //! Every file is first written to a temporary file in its own folder and then renamed
 //! into place, so a reader (or a crash) never sees a half-written file. A SIGINT or SIGTERM
 //! that arrives during a write waits for it to finish ([`crate::interrupt::writing`]), so an
 //! interrupted run leaves neither a truncated file nor a temporary one.
 
+mod stage;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
 
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use serde::Serialize;
+
+use stage::Stage;
 
 /// Writes `bytes` to `path` atomically: a temporary sibling, synced, then renamed.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
@@ -30,7 +36,9 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     tmp.write_all(bytes)
         .and_then(|_| tmp.as_file().sync_all())
         .with_context(|| format!("cannot write {}", path.display()))?;
+    // The persist error's message repeats its cause: keep only the cause.
     tmp.persist(path)
+        .map_err(|e| e.error)
         .with_context(|| format!("cannot move the finished file to {}", path.display()))?;
     Ok(())
 }
@@ -56,57 +64,116 @@ pub fn csv_cell(s: &str) -> String {
     }
 }
 
-/// A folder results are written to; created when the first file is written, so a run that
-/// fails early leaves nothing behind.
+/// A folder results are written to, with one outcome per run.
+///
+/// A command describes its folder with [`OutDir::new`] (no side effect, so a plan may hold
+/// it), takes hold of it with [`OutDir::begin`] before any work starts, and publishes its
+/// results with [`OutDir::commit`] when it succeeds. Between the two, every file goes into
+/// a staging folder inside the output folder, so a run that fails (or is stopped) leaves
+/// the folder exactly as it was, a second run into a folder in use is refused at once, and
+/// the stale files of the command's earlier run are removed at the commit; see [`stage`]
+/// for the lock, the journal and the manifest. Clones and [`OutDir::sub`] folders share
+/// the run.
 #[derive(Debug, Clone)]
 pub struct OutDir {
-    root: PathBuf,
+    /// The output folder of the run (the top of [`OutDir::sub`] folders).
+    top: PathBuf,
+    /// This folder, relative to `top`.
+    rel: PathBuf,
     svg: bool,
+    run: Arc<Mutex<Option<Stage>>>,
 }
 
 impl OutDir {
     /// A folder at `root`; `svg` asks for an SVG copy of every picture.
     pub fn new(root: impl Into<PathBuf>, svg: bool) -> Self {
         OutDir {
-            root: root.into(),
+            top: root.into(),
+            rel: PathBuf::new(),
             svg,
+            run: Arc::new(Mutex::new(None)),
         }
     }
 
-    pub fn root(&self) -> &Path {
-        &self.root
+    /// The folder's final path.
+    pub fn root(&self) -> PathBuf {
+        if self.rel.as_os_str().is_empty() {
+            self.top.clone()
+        } else {
+            self.top.join(&self.rel)
+        }
     }
 
-    /// A sub-folder with the same settings.
+    /// A sub-folder with the same settings, in the same run.
     pub fn sub(&self, name: &str) -> OutDir {
         OutDir {
-            root: self.root.join(name),
+            top: self.top.clone(),
+            rel: self.rel.join(name),
             svg: self.svg,
+            run: Arc::clone(&self.run),
         }
     }
 
-    /// The path of a file in the folder.
+    /// The final path of a file in the folder (where it is once the run commits).
     pub fn path(&self, name: &str) -> PathBuf {
-        self.root.join(name)
+        self.root().join(name)
     }
 
-    /// Creates the folder (and its parents).
-    pub fn ensure(&self) -> Result<()> {
-        std::fs::create_dir_all(&self.root)
-            .with_context(|| format!("cannot create the output folder {}", self.root.display()))
+    fn stage(&self) -> MutexGuard<'_, Option<Stage>> {
+        self.run.lock().unwrap_or_else(PoisonError::into_inner)
     }
 
-    /// Writes a file atomically and returns its path.
+    /// Takes hold of the output folder for a run of `command`: creates it when missing,
+    /// locks it, and checks it can be written, before any work starts. Doing it again in
+    /// the same run does nothing.
+    pub fn begin(&self, command: &str) -> Result<()> {
+        let mut run = self.stage();
+        if run.is_none() {
+            *run = Some(Stage::begin(&self.top, command)?);
+        }
+        Ok(())
+    }
+
+    /// Publishes the run's files: moves them into the folder, removes the stale files of
+    /// the command's earlier run, writes the manifest and lets the folder go.
+    pub fn commit(&self) -> Result<()> {
+        match self.stage().take() {
+            Some(stage) => stage.commit().map(drop),
+            None => bail!("no results to write into {}", self.top.display()),
+        }
+    }
+
+    /// Where the file `name` of this run is written until the commit (to read it back).
+    pub fn staged(&self, name: &str) -> Result<PathBuf> {
+        match self.stage().as_ref() {
+            Some(stage) => stage.staged(&self.rel.join(name)),
+            None => bail!(
+                "cannot write {}: the run did not take hold of its output folder",
+                self.path(name).display()
+            ),
+        }
+    }
+
+    /// Writes a file of the run atomically and returns its final path.
     pub fn write(&self, name: &str, bytes: &[u8]) -> Result<PathBuf> {
-        self.ensure()?;
-        let path = self.path(name);
-        write_atomic(&path, bytes)?;
-        Ok(path)
+        write_atomic(&self.staged(name)?, bytes)?;
+        Ok(self.path(name))
     }
 
     /// Writes a value as pretty JSON.
     pub fn write_json<T: Serialize + ?Sized>(&self, name: &str, value: &T) -> Result<PathBuf> {
         self.write(name, json_text(value).as_bytes())
+    }
+
+    /// Writes a file into the output folder itself, at once, outside the run's outcome: a
+    /// checkpoint, which must outlast a run that fails or is stopped.
+    pub fn write_now(&self, name: &str, bytes: &[u8]) -> Result<PathBuf> {
+        let root = self.root();
+        std::fs::create_dir_all(&root)
+            .with_context(|| format!("cannot create the output folder {}", root.display()))?;
+        let path = self.path(name);
+        write_atomic(&path, bytes)?;
+        Ok(path)
     }
 
     /// Draws a picture as `stem.png` (and `stem.svg` when asked for) with `draw`, which
@@ -117,14 +184,13 @@ impl OutDir {
         stem: &str,
         mut draw: impl FnMut(&Path) -> somkit_viz::Result<()>,
     ) -> Result<String> {
-        self.ensure()?;
         // The picture library writes atomically too; hold off an interrupt meanwhile.
         let _writing = crate::interrupt::writing();
         let png = format!("{stem}.png");
-        draw(&self.path(&png)).with_context(|| format!("cannot draw {png}"))?;
+        draw(&self.staged(&png)?).with_context(|| format!("cannot draw {png}"))?;
         if self.svg {
             let svg = format!("{stem}.svg");
-            draw(&self.path(&svg)).with_context(|| format!("cannot draw {svg}"))?;
+            draw(&self.staged(&svg)?).with_context(|| format!("cannot draw {svg}"))?;
         }
         Ok(png)
     }
@@ -159,11 +225,42 @@ mod tests {
     }
 
     #[test]
-    fn out_dir_is_created_lazily() {
+    fn d20l_a_failed_rename_names_its_cause_once() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir(dir.path().join("taken")).unwrap();
+        let e = write_atomic(&dir.path().join("taken"), b"x").unwrap_err();
+        let text = format!("{e:#}");
+        assert!(
+            text.starts_with("cannot move the finished file to"),
+            "{text}"
+        );
+        assert_eq!(text.matches("os error").count(), 1, "{text}");
+    }
+
+    #[test]
+    fn out_dir_files_appear_at_the_commit() {
         let dir = tempfile::tempdir().unwrap();
         let out = OutDir::new(dir.path().join("x/y"), false);
         assert!(!out.root().exists());
+        assert!(out.write_json("v.json", &[1, 2]).is_err(), "not begun");
+        out.begin("test").unwrap();
+        let sub = out.sub("s");
         out.write_json("v.json", &[1, 2]).unwrap();
+        sub.write("w.txt", b"w").unwrap();
+        assert!(!out.path("v.json").exists());
+        assert!(sub.staged("w.txt").unwrap().is_file());
+        out.commit().unwrap();
         assert!(out.path("v.json").is_file());
+        assert!(sub.path("w.txt").is_file());
+    }
+
+    #[test]
+    fn an_out_dir_dropped_before_its_commit_leaves_nothing() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = OutDir::new(dir.path().join("x"), false);
+        out.begin("test").unwrap();
+        out.write("a.txt", b"a").unwrap();
+        drop(out);
+        assert!(!dir.path().join("x").exists());
     }
 }

@@ -33,6 +33,7 @@ fn all_methods_on_a_random_instance() {
     assert_eq!(
         files(dir.path()),
         [
+            ".somkit.json",
             "assignment_exact.png",
             "assignment_random.png",
             "assignment_som.png",

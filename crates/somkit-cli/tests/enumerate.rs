@@ -64,6 +64,7 @@ fn enumerates_a_random_instance() {
     assert_eq!(
         files(dir.path()),
         [
+            ".somkit.json",
             "enumeration.json",
             "histogram.png",
             "instance.json",

@@ -13,19 +13,19 @@ use std::path::{Path, PathBuf};
 use crate::common::*;
 
 /// One bad input and what the user gets.
-struct Case {
+pub struct Case {
     /// The test function that runs the case.
-    test: &'static str,
+    pub test: &'static str,
     /// The bad input, in words (Markdown).
-    input: &'static str,
+    pub input: &'static str,
     /// Writes the case's files into the folder.
-    fixture: fn(&Path),
+    pub fixture: fn(&Path),
     /// The command line after `somkit`.
-    args: &'static [&'static str],
+    pub args: &'static [&'static str],
     /// The exit code.
-    code: i32,
+    pub code: i32,
     /// The first line of standard error.
-    message: &'static str,
+    pub message: &'static str,
 }
 
 /// D1's instance: a robot at y = 1e155, whose squared distances overflow f64.
@@ -37,11 +37,11 @@ const BIG20_CSV: &str = "x,y\n1e20,-1e20\n-1e20,1e20\n2e20,2e20\n-2e20,0\n0,1e20
 /// A small three-column data file every case can use.
 const GOOD_CSV: &str = "r,g,b\n0.1,0.2,0.3\n0.4,0.5,0.6\n0.9,0.8,0.7\n";
 
-fn good_csv(dir: &Path) {
+pub fn good_csv(dir: &Path) {
     write(dir, "good.csv", GOOD_CSV);
 }
 
-fn copy_fixture(dir: &Path, from: &str, to: &str) {
+pub fn copy_fixture(dir: &Path, from: &str, to: &str) {
     let src = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../somkit-io/tests/data")
         .join(from);
@@ -49,7 +49,7 @@ fn copy_fixture(dir: &Path, from: &str, to: &str) {
 }
 
 /// An IDX file: magic (type 0x08 = u8, `dims.len()` dimensions), sizes, then `data`.
-fn idx(magic: [u8; 4], dims: &[u32], data: &[u8]) -> Vec<u8> {
+pub fn idx(magic: [u8; 4], dims: &[u32], data: &[u8]) -> Vec<u8> {
     let mut b = magic.to_vec();
     for d in dims {
         b.extend_from_slice(&d.to_be_bytes());
@@ -93,6 +93,12 @@ fn checkpointed_run(dir: &Path) {
 }
 
 fn cases() -> Vec<Case> {
+    let mut cases = earlier_cases();
+    cases.extend(crate::errors_defects::cases());
+    cases
+}
+
+fn earlier_cases() -> Vec<Case> {
     vec![
         Case {
             test: "nan_in_a_csv_file",
@@ -518,6 +524,29 @@ case_tests! {
     d4_f32_overflowing_data_mapped
     d4_constant_init_beyond_the_range
     d6_data_at_the_f32_limit
+    d2_failed_train_leaves_old_folder_intact
+    d3_failed_assign_leaves_no_files_and_names_the_value
+    d3_a_scenario_beyond_the_coordinate_bound_is_refused_before_it_runs
+    d7_pca_memory_refusal_names_the_covariance_and_the_way_out
+    d8_a_folder_as_input_is_named_a_folder
+    d8_a_device_as_input_is_named_not_a_file
+    d10_npy_labels_say_where_labels_can_come_from
+    d11_float_idx_names_raw_bytes
+    d13_enumerate_with_demands_says_why_and_what_to_do
+    d15_simulate_checks_the_memory_of_max_steps
+    d16_bounds_must_contain_a_walking_target
+    d16_a_huge_random_walk_step_is_refused
+    d16_a_far_away_new_target_is_refused
+    d16_a_far_away_waypoint_is_refused
+    d18_an_unusable_output_folder_is_found_before_training
+    d19_a_huge_bad_field_is_cut_in_the_message
+    d20a_a_point_of_three_numbers_is_named
+    d20c_a_multibyte_delimiter_is_named
+    d20d_a_negative_tau_gets_the_real_message
+    d20j_an_unclosed_quote_is_named
+    d20k_enumerate_with_fewer_robots_than_targets
+    route_a_bad_instance_file
+    forage_a_target_on_an_obstacle
 }
 
 /// The Markdown table of the cases.

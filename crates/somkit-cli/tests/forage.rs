@@ -38,7 +38,10 @@ fn forage_runs_an_experiment_and_prints_the_table_beside_the_papers() {
     }
     assert!(text.contains("Table 2"), "{text}");
     assert!(text.contains("34.7"), "the paper's FCGA mean:\n{text}");
-    assert_eq!(files(dir.path()), ["forage_experiments.json"]);
+    assert_eq!(
+        files(dir.path()),
+        [".somkit.json", "forage_experiments.json"]
+    );
 }
 
 #[test]

@@ -62,7 +62,12 @@ fn baseline_writes_a_certificate_the_loader_reads_back() {
     assert!(b["max"].as_f64().unwrap() >= v["lower_bound"].as_f64().unwrap() - 1e-9);
     assert_eq!(
         files(&out),
-        ["result.json", "routes_baseline.png", "routes_baseline.txt"]
+        [
+            ".somkit.json",
+            "result.json",
+            "routes_baseline.png",
+            "routes_baseline.txt"
+        ]
     );
     no_temporaries(&out);
     let instance = mils::parse_instance(MILS).unwrap();

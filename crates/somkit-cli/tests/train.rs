@@ -52,6 +52,7 @@ fn trains_colours_and_writes_model_metrics_and_pictures() {
     assert_eq!(
         files(&out),
         [
+            ".somkit.json",
             "colour_map.png",
             "component_planes.png",
             "hit_map.png",

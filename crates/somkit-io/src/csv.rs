@@ -360,7 +360,14 @@ fn scan<R: Read>(
         values: Vec::new(),
         labels: label.map(|_| Vec::new()),
     };
-    let check_fields = |found: usize, line: u64| {
+    let check_fields = |found: usize, line: u64, multiline: bool| {
+        if found != columns && multiline {
+            return Err(LoadErrorKind::UnclosedQuote {
+                line,
+                found,
+                expected: columns,
+            });
+        }
         if found != columns {
             return Err(LoadErrorKind::RaggedRow {
                 line,
@@ -389,14 +396,18 @@ fn scan<R: Read>(
                 break;
             }
             let line = record.position().map_or(0, |p| p.line());
-            check_fields(record.len(), line)?;
+            check_fields(record.len(), line, record.iter().any(|f| f.contains('\n')))?;
             rows.push(&record, line)?;
         } else {
             if !csv.read_byte_record(&mut skipped).map_err(csv_error)? {
                 break;
             }
             let line = skipped.position().map_or(0, |p| p.line());
-            check_fields(skipped.len(), line)?;
+            check_fields(
+                skipped.len(),
+                line,
+                skipped.iter().any(|f| f.contains(&b'\n')),
+            )?;
         }
         seen += 1;
     }

@@ -78,8 +78,23 @@ impl std::error::Error for LoadError {}
 /// Formats an optional column name as ` ("name")`, or nothing.
 fn column_name(name: &Option<String>) -> String {
     match name {
-        Some(name) => format!(" ({name:?})"),
+        Some(name) => format!(" ({})", quoted(name)),
         None => String::new(),
+    }
+}
+
+/// Characters of a cell's text a message shows at most.
+const SHOWN_CHARS: usize = 60;
+
+/// A cell's text in quotes, cut after [`SHOWN_CHARS`] characters (with the full length), so
+/// that a huge cell does not make a huge message.
+fn quoted(text: &str) -> String {
+    let chars = text.chars().count();
+    if chars <= SHOWN_CHARS {
+        format!("{text:?}")
+    } else {
+        let head: String = text.chars().take(SHOWN_CHARS).collect();
+        format!("{head:?}… ({chars} characters)")
     }
 }
 
@@ -200,8 +215,19 @@ pub enum LoadErrorKind {
         /// Line of the first row (from 1).
         first_line: u64,
     },
+    /// A row with the wrong number of fields, one of which runs over several lines: a
+    /// quote opened and not closed, most likely.
+    #[error("line {line} has {}, expected {expected}: a field there starts with a quote (\") and runs on over the following lines; close the quote", count(*.found as u64, "field"))]
+    UnclosedQuote {
+        /// Line where the row starts (from 1).
+        line: u64,
+        /// Number of fields found on it.
+        found: usize,
+        /// Number of fields of the first row.
+        expected: usize,
+    },
     /// A cell is neither a number nor a missing-value marker.
-    #[error("line {line}, column {column}{}: cannot read {text:?} as a number", column_name(.name))]
+    #[error("line {line}, column {column}{}: cannot read {} as a number", column_name(.name), quoted(.text))]
     NotANumber {
         /// Line (from 1).
         line: u64,
@@ -213,7 +239,7 @@ pub enum LoadErrorKind {
         text: String,
     },
     /// A cell holds a number that is infinite or beyond the range of `f32`.
-    #[error("line {line}, column {column}{}: {text:?} is not a finite f32 (infinite or out of range)", column_name(.name))]
+    #[error("line {line}, column {column}{}: {} is not a finite f32 (infinite or out of range)", column_name(.name), quoted(.text))]
     NotFiniteText {
         /// Line (from 1).
         line: u64,

@@ -6,7 +6,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::axes::{check_drawable, finite_range, y_label_width};
+use crate::axes::{check_drawable, check_drawable_points, finite_range, y_label_width};
 use crate::error::{Result, VizError};
 use crate::labels::{place_labels, Box2, LabelItem};
 use crate::layout::{inset, split_h, ChartFrame};
@@ -87,8 +87,8 @@ pub fn draw_assignment(
             });
         }
     }
-    check_drawable("robots", robots.iter().flat_map(|p| [p.0, p.1]))?;
-    check_drawable("targets", targets.iter().flat_map(|p| [p.0, p.1]))?;
+    check_drawable_points("robots", robots)?;
+    check_drawable_points("targets", targets)?;
     if !trajectories.is_empty() {
         validate::length("trajectories", robots.len(), trajectories.len())?;
         for path in trajectories {

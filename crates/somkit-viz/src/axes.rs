@@ -23,24 +23,59 @@ pub(crate) fn drawable(v: f64, log: bool) -> bool {
     }
 }
 
-/// Fails unless every value can be drawn on a linear axis.
+/// Fails unless every value can be drawn on a linear axis: finite and within
+/// ±[`COORD_LIMIT`]. The error names the first value that is not, by its position in
+/// `values` and its value.
 pub(crate) fn check_drawable(
     what: &'static str,
     values: impl IntoIterator<Item = f64>,
 ) -> crate::error::Result<()> {
-    crate::validate::finite(
-        what,
-        values
-            .into_iter()
-            .map(|v| if v.abs() <= COORD_LIMIT { v } else { f64::NAN }),
-    )
-    .map_err(|e| match e {
-        crate::error::VizError::NonFinite { what, index } => crate::error::VizError::InvalidInput {
+    match values
+        .into_iter()
+        .enumerate()
+        .find(|(_, v)| !(v.is_finite() && v.abs() <= COORD_LIMIT))
+    {
+        Some((index, value)) => Err(crate::error::VizError::InvalidInput {
             what,
-            reason: format!("value {index} is not finite or beyond ±{COORD_LIMIT:e}"),
-        },
-        other => other,
-    })
+            reason: format!(
+                "value {index} ({value:e}) is not finite or beyond ±{COORD_LIMIT:e}, the largest magnitude a picture can draw"
+            ),
+        }),
+        None => Ok(()),
+    }
+}
+
+/// Fails unless every point can be drawn: both coordinates finite and within
+/// ±[`COORD_LIMIT`]. The error names the first point that is not, by its index and value.
+pub(crate) fn check_drawable_points(
+    what: &'static str,
+    points: &[(f64, f64)],
+) -> crate::error::Result<()> {
+    let drawable = |v: f64| v.is_finite() && v.abs() <= COORD_LIMIT;
+    match points
+        .iter()
+        .enumerate()
+        .find(|(_, p)| !(drawable(p.0) && drawable(p.1)))
+    {
+        Some((index, &(x, y))) => {
+            let short = |v: f64| {
+                if v == 0.0 || (1e-4..1e6).contains(&v.abs()) {
+                    v.to_string()
+                } else {
+                    format!("{v:e}")
+                }
+            };
+            Err(crate::error::VizError::InvalidInput {
+                what,
+                reason: format!(
+                    "point {index} at ({}, {}) is not finite or beyond ±{COORD_LIMIT:e}, the largest magnitude a picture can draw",
+                    short(x),
+                    short(y)
+                ),
+            })
+        }
+        None => Ok(()),
+    }
 }
 
 /// Where a chart's legend sits, inside the plotting area.

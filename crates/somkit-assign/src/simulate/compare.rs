@@ -114,10 +114,20 @@ pub fn standard_planners(seed: u64) -> Result<Vec<Box<dyn Planner>>> {
 /// # Ok::<(), somkit_assign::AssignError>(())
 /// ```
 pub fn compare(scenario: &Scenario, seed: u64) -> Result<(Vec<SimulationResult>, Comparison)> {
+    compare_with(scenario, seed, &RunOptions::default())
+}
+
+/// [`compare`] with the given run options: `RunOptions { frame_every: 0 }` keeps no
+/// [`Frame`](super::Frame), so a long run holds only its trajectories.
+pub fn compare_with(
+    scenario: &Scenario,
+    seed: u64,
+    options: &RunOptions,
+) -> Result<(Vec<SimulationResult>, Comparison)> {
     let scenario = scenario.clone().with_seed(seed);
     let mut results = Vec::new();
     for mut p in standard_planners(seed)? {
-        results.push(run(&scenario, p.as_mut(), &RunOptions::default())?);
+        results.push(run(&scenario, p.as_mut(), options)?);
     }
     let runs: Vec<RunSummary> = results.iter().map(RunSummary::from).collect();
     let som = &runs[0];

@@ -41,7 +41,9 @@ mod compare;
 mod planners;
 mod scenario;
 
-pub use compare::{compare, relative_gap, standard_planners, Comparison, Gap, RunSummary};
+pub use compare::{
+    compare, compare_with, relative_gap, standard_planners, Comparison, Gap, RunSummary,
+};
 pub use planners::{BaselinePlanner, SomPlanner};
 pub use scenario::{Bounds, Event, Mode, Scenario};
 

@@ -225,6 +225,8 @@ pub struct Scenario {
 impl Scenario {
     /// Reads and checks a scenario from JSON.
     pub fn from_json(text: &str) -> Result<Self> {
+        // A byte-order mark, as some editors write, is not part of the JSON.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let s: Scenario = serde_json::from_str(text).map_err(|e| AssignError::Parse {
             format: "JSON",
             line: e.line(),
@@ -383,9 +385,127 @@ impl Scenario {
                 }
             }
         }
+        self.check_reach()
+    }
+
+    /// Where every target (initial, then new) first appears.
+    fn start_positions(&self) -> Vec<Point> {
+        let mut starts = self.targets.clone();
+        starts.extend(self.events.iter().filter_map(|e| match e {
+            Event::NewTarget { position, .. } => Some(*position),
+            _ => None,
+        }));
+        starts
+    }
+
+    /// Checks that no point of the run can leave ±[`MAX_COORDINATE`]: robots, targets,
+    /// bounds and waypoints, and the farthest a random walk can take its targets (its step
+    /// times its steps, unless `bounds` reflect it, in which case its targets must start
+    /// inside them).
+    fn check_reach(&self) -> Result<()> {
+        let far = |p: &Point| p.x.abs().max(p.y.abs());
+        let beyond = |what: String, p: &Point| {
+            AssignError::InvalidScenario {
+            reason: format!(
+                "{what} at ({}, {}) lies beyond ±{MAX_COORDINATE:e}, the largest coordinate a scenario may use",
+                short(p.x),
+                short(p.y)
+            ),
+        }
+        };
+        for (role, points) in [("robot", &self.robots), ("target", &self.start_positions())] {
+            if let Some((i, p)) = points
+                .iter()
+                .enumerate()
+                .find(|(_, p)| far(p) > MAX_COORDINATE)
+            {
+                return Err(beyond(format!("{role} {i}"), p));
+            }
+        }
+        if let Some(b) = self
+            .bounds
+            .as_ref()
+            .filter(|b| far(&b.min).max(far(&b.max)) > MAX_COORDINATE)
+        {
+            let p = if far(&b.min) > MAX_COORDINATE {
+                b.min
+            } else {
+                b.max
+            };
+            return Err(beyond("a corner of the bounds".into(), &p));
+        }
+        let starts = self.start_positions();
+        for e in &self.events {
+            match e {
+                Event::Path { waypoints, .. } => {
+                    if let Some(p) = waypoints.iter().find(|p| far(p) > MAX_COORDINATE) {
+                        return Err(beyond(format!("a waypoint of {}", e.describe()), p));
+                    }
+                }
+                Event::RandomWalk {
+                    at,
+                    targets,
+                    step,
+                    until,
+                } => {
+                    let walked = until
+                        .unwrap_or(self.max_steps)
+                        .min(self.max_steps)
+                        .saturating_sub(*at);
+                    for &t in targets {
+                        self.check_walk(e, starts[t], t, *step, walked)?;
+                    }
+                }
+                _ => {}
+            }
+        }
         Ok(())
     }
+
+    /// Checks one target's random walk of `walked` steps of `step` from `start`.
+    fn check_walk(
+        &self,
+        e: &Event,
+        start: Point,
+        t: usize,
+        step: f64,
+        walked: usize,
+    ) -> Result<()> {
+        let inside = |b: &Bounds| {
+            (b.min.x..=b.max.x).contains(&start.x) && (b.min.y..=b.max.y).contains(&start.y)
+        };
+        let reason = match &self.bounds {
+            Some(b) if !inside(b) => format!(
+                "target {t} starts at ({}, {}), outside the bounds [{}, {}] x [{}, {}] that {} reflects it into; move the target or the bounds",
+                start.x, start.y, b.min.x, b.max.x, b.min.y, b.max.y, e.describe()
+            ),
+            Some(_) if step > MAX_COORDINATE => format!(
+                "{} has a step of {step:e}, beyond ±{MAX_COORDINATE:e}, the largest coordinate a scenario may use",
+                e.describe()
+            ),
+            Some(_) => return Ok(()),
+            None if start.x.abs().max(start.y.abs()) + step * walked as f64 > MAX_COORDINATE => format!(
+                "{} can take target {t} beyond ±{MAX_COORDINATE:e}, the largest coordinate a scenario may use ({walked} steps of {step:e} from ({}, {})); shorten the step or give bounds",
+                e.describe(), start.x, start.y
+            ),
+            None => return Ok(()),
+        };
+        Err(AssignError::InvalidScenario { reason })
+    }
 }
+
+/// A coordinate for a message: as written when moderate, else in scientific notation.
+fn short(v: f64) -> String {
+    if v == 0.0 || (1e-4..1e6).contains(&v.abs()) {
+        v.to_string()
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// The largest coordinate magnitude a scenario may use or reach: squared distances stay
+/// finite, and the pictures can draw every point.
+pub const MAX_COORDINATE: f64 = 1e150;
 
 fn positive(name: &'static str, v: f64) -> Result<()> {
     if v.is_finite() && v > 0.0 {

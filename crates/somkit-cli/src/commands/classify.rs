@@ -32,6 +32,10 @@ pub struct ClassifyArgs {
 pub fn run(args: ClassifyArgs) -> Result<()> {
     let spec = args.input.spec()?;
     let progress = Progress::new(args.common.quiet);
+    let out = args.common.out.as_ref().map(|dir| OutDir::new(dir, false));
+    if let Some(out) = &out {
+        out.begin("classify")?;
+    }
     let som = load_model(&args.model)?;
     if som.labels().is_none() {
         bail!(
@@ -58,8 +62,12 @@ pub fn run(args: ClassifyArgs) -> Result<()> {
         }
         csv.push('\n');
     }
-    let written = match &args.common.out {
-        Some(dir) => Some(OutDir::new(dir, false).write("predictions.csv", csv.as_bytes())?),
+    let written = match &out {
+        Some(out) => {
+            let path = out.write("predictions.csv", csv.as_bytes())?;
+            out.commit()?;
+            Some(path)
+        }
         None => None,
     };
     if args.common.json {

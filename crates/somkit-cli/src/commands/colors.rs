@@ -31,8 +31,10 @@ pub fn run(args: ColorsArgs) -> Result<()> {
     let data = DataDir::locate(args.data.data_dir.as_deref())?;
     let progress = Progress::new(args.common.quiet);
     let out = OutDir::new(args.common.out_dir("out/colors"), args.common.svg);
+    out.begin("colors")?;
     let result = experiment(&plan, &data, &out, &progress)?;
     out.write_json("colors.json", &result)?;
+    out.commit()?;
     if args.common.json {
         print_json(&result);
     } else {

@@ -36,8 +36,10 @@ pub fn run(args: DigitsArgs) -> Result<()> {
     let data = DataDir::locate(args.data.data_dir.as_deref())?;
     let progress = Progress::new(args.common.quiet);
     let out = OutDir::new(args.common.out_dir("out/digits"), args.common.svg);
+    out.begin("digits")?;
     let result = experiment(&plan, &data, &out, &progress)?;
     out.write_json("digits.json", &result)?;
+    out.commit()?;
     if args.common.json {
         print_json(&result);
     } else {

@@ -35,6 +35,8 @@ pub fn run(args: EnumerateArgs) -> Result<()> {
     let params = args.som.params(args.common.seed)?;
     let inst = args.source.instance(args.common.seed)?;
     let progress = Progress::new(args.common.quiet);
+    let out = OutDir::new(args.common.out_dir("out/enumerate"), args.common.svg);
+    out.begin("enumerate")?;
     let r = analyse(
         &inst,
         args.bins,
@@ -42,12 +44,12 @@ pub fn run(args: EnumerateArgs) -> Result<()> {
         &params,
         args.common.seed,
     )?;
-    let out = OutDir::new(args.common.out_dir("out/enumerate"), args.common.svg);
     let (hist, qq) = draw(&out, "", &r)?;
     let mut value = serde_json::to_value(&r)?;
     value["files"] = serde_json::json!([hist, qq]);
     out.write("instance.json", inst.to_json().as_bytes())?;
     out.write_json("enumeration.json", &value)?;
+    out.commit()?;
     if args.common.json {
         print_json(&value);
     } else {
@@ -64,9 +66,9 @@ pub fn run(args: EnumerateArgs) -> Result<()> {
             .row([
                 "SOM cost (z, percentile)".to_string(),
                 format!(
-                    "{} (z = {:.2}, {:.2} %)",
+                    "{} (z = {}, {:.2} %)",
                     num(r.som.cost, 4),
-                    r.som.z_score,
+                    num(r.som.z_score.unwrap_or(f64::NAN), 2),
                     r.som.percentile
                 ),
             ])

@@ -48,7 +48,7 @@ pub struct ForageArgs {
     pub repaired: bool,
     /// A target counts as found within this distance of a robot (R1; default 0, or 1 with
     /// --repaired).
-    #[arg(long, value_name = "D")]
+    #[arg(allow_negative_numbers = true, long, value_name = "D")]
     pub reach_radius: Option<f64>,
     /// Random search: the best of K joint moves per step (R13; default 3).
     #[arg(long, value_name = "K")]
@@ -205,6 +205,7 @@ pub fn run(args: ForageArgs) -> Result<()> {
     let plan = ForagePlan::from_args(args)?;
     let progress = Progress::new(plan.common.quiet || plan.common.json);
     let out = OutDir::new(plan.common.out_dir("out/forage"), plan.common.svg);
+    out.begin("forage")?;
     match &plan.source {
         Source::Scenario(s) => run_scenario(&plan, s, &out, &progress),
         Source::Experiments(e) => run_experiments(&plan, e, &out, &progress),
@@ -224,6 +225,7 @@ fn run_scenario(plan: &ForagePlan, s: &Scenario, out: &OutDir, progress: &Progre
         files.extend(animate(out, s, run, plan.frames, progress)?);
     }
     files.push(out.write_json("forage.json", &runs)?.display().to_string());
+    out.commit()?;
     if plan.common.json {
         print_json(&json!({
             "scenario": s.name(),
@@ -298,6 +300,7 @@ fn run_experiments(
         progress,
     )?;
     let path = out.write_json("forage_experiments.json", &results)?;
+    out.commit()?;
     if plan.common.json {
         print_json(&json!({ "experiments": results, "file": path }));
         return Ok(());

@@ -69,6 +69,10 @@ pub fn csv_text(rows: &[Mapped]) -> String {
 pub fn run(args: MapArgs) -> Result<()> {
     let spec = args.input.spec()?;
     let progress = Progress::new(args.common.quiet);
+    let out = args.common.out.as_ref().map(|dir| OutDir::new(dir, false));
+    if let Some(out) = &out {
+        out.begin("map")?;
+    }
     let som = load_model(&args.model)?;
     let data = spec.load()?;
     let samples = spec.samples(&data)?;
@@ -91,10 +95,11 @@ pub fn run(args: MapArgs) -> Result<()> {
         })
         .collect();
     let mean = rows.iter().map(|r| r.distance).sum::<f64>() / rows.len() as f64;
-    let written = match &args.common.out {
-        Some(dir) => {
-            let out = OutDir::new(dir, false);
-            Some(out.write("bmus.csv", csv_text(&rows).as_bytes())?)
+    let written = match &out {
+        Some(out) => {
+            let path = out.write("bmus.csv", csv_text(&rows).as_bytes())?;
+            out.commit()?;
+            Some(path)
         }
         None => None,
     };

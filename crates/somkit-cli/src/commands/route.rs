@@ -41,7 +41,7 @@ pub struct RouteArgs {
     #[arg(long, value_enum, default_value_t = MethodArg::Baseline)]
     pub method: MethodArg,
     /// The baseline's wall-clock budget in seconds (default 10 without --iterations).
-    #[arg(long, value_name = "S")]
+    #[arg(allow_negative_numbers = true, long, value_name = "S")]
     pub time: Option<f64>,
     /// The baseline's iteration budget (reproducible whatever the machine's speed).
     #[arg(long, value_name = "N")]
@@ -189,6 +189,7 @@ fn budget(time: Option<f64>, iterations: Option<u64>) -> Result<Budget> {
 /// Runs `somkit route`.
 pub fn run(args: RouteArgs) -> Result<()> {
     let plan = RoutePlan::from_args(args)?;
+    plan.out.begin("route")?;
     let progress = Progress::new(plan.quiet);
     let mut outcomes = Vec::new();
     for &m in &plan.methods {
@@ -198,6 +199,7 @@ pub fn run(args: RouteArgs) -> Result<()> {
     let files = write_solutions(&plan, &outcomes)?;
     let value = result_json(&plan, &outcomes, &files);
     plan.out.write_json("result.json", &value)?;
+    plan.out.commit()?;
     if plan.json {
         print_json(&value);
     } else {

@@ -8,12 +8,14 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::json;
-use somkit_assign::simulate::{compare, Comparison, Event, Scenario, SimulationResult, Status};
+use somkit_assign::simulate::{
+    compare_with, Comparison, Event, RunOptions, Scenario, SimulationResult, Status,
+};
 use somkit_assign::Point;
 use somkit_viz::{draw_assignment, AssignmentOptions};
 
 use crate::animation::GifWriter;
-use crate::output::{print_json, write_atomic, OutDir};
+use crate::output::{print_json, OutDir};
 use crate::progress::Progress;
 use crate::table::{num, Table};
 
@@ -45,6 +47,9 @@ pub struct SimulateArgs {
     /// Also write the trajectory pictures as SVG beside their PNG.
     #[arg(long)]
     pub svg: bool,
+    /// Memory the run may use, such as `8G` (default: 90 % of the available memory).
+    #[arg(long, value_name = "SIZE", value_parser = crate::memory::parse_size_arg)]
+    pub memory_limit: Option<u128>,
 }
 
 /// A planner of the comparison.
@@ -56,6 +61,38 @@ pub enum Animated {
     BaselineTotal,
     /// The baseline for the longest path (bottleneck assignment, or min-max routing).
     BaselineMinmax,
+}
+
+/// Bytes of JSON text per point of a trajectory, at most (pretty-printed, full precision).
+const JSON_POINT_BYTES: u128 = 96;
+
+/// Refuses a scenario whose trajectories would not fit in memory: every planner keeps each
+/// robot's position (16 bytes) and each target's (24) at every step, and the JSON text of
+/// one planner's run is built whole before it is written.
+fn check_memory(scenario: &Scenario, flag: Option<u128>) -> Result<()> {
+    let steps = scenario.max_steps as u128 + 1;
+    let (k, m) = (
+        scenario.robots.len() as u128,
+        scenario.total_targets() as u128,
+    );
+    let planners = STEMS.len() as u128;
+    let bytes = crate::memory::BASE_BYTES
+        + crate::memory::PICTURE_BYTES
+        + planners * steps * (16 * k + 24 * m)
+        + steps * (k + m) * JSON_POINT_BYTES;
+    let limit = crate::memory::limit(flag);
+    if bytes > limit {
+        let source = match flag {
+            Some(_) => "the limit is --memory-limit",
+            None => "the limit is 90 % of the available memory; see --memory-limit",
+        };
+        bail!(
+            "not enough memory for this simulation ({source}): {planners} planners x {steps} steps of {k} robot(s) and {m} target(s) need {bytes} bytes ({}), more than the limit of {limit} bytes ({}); lower max_steps in the scenario",
+            somkit::error::human_bytes(bytes),
+            somkit::error::human_bytes(limit)
+        );
+    }
+    Ok(())
 }
 
 /// File-name stems of the planners, in the order of `simulate::standard_planners`.
@@ -78,15 +115,19 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         .with_context(|| format!("bad scenario file {}", args.scenario.display()))?;
     let seed = args.seed.unwrap_or(scenario.seed);
     let scenario = scenario.with_seed(seed);
+    check_memory(&scenario, args.memory_limit)?;
     let progress = Progress::new(args.quiet || args.json);
-    let (results, comparison) = compare(&scenario, seed).context("the simulation failed")?;
-
     let out = OutDir::new(
         args.out
             .clone()
             .unwrap_or_else(|| PathBuf::from("out/simulate")),
         args.svg,
     );
+    out.begin("simulate")?;
+    // The animation is drawn from the trajectories: the runs keep no frames.
+    let options = RunOptions { frame_every: 0 };
+    let (results, comparison) =
+        compare_with(&scenario, seed, &options).context("the simulation failed")?;
     let files = write_runs(&out, &args, &scenario, &results, &progress)?;
     let obj = json!({
         "scenario": scenario.name,
@@ -99,6 +140,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
         "files": files,
     });
     out.write_json("result.json", &obj)?;
+    out.commit()?;
     if args.json {
         print_json(&obj);
         return Ok(());
@@ -279,7 +321,7 @@ fn animate(
             .map(|i| ((i * last) as f64 / (n - 1) as f64).round() as usize)
             .collect()
     };
-    let dir = OutDir::new(out.path(&format!("frames_{stem}")), false);
+    let dir = out.sub(&format!("frames_{stem}"));
     let mut bar = progress.bar(steps.len() as u64, "frames");
     let mut written = Vec::with_capacity(steps.len() + 1);
     let mut gif = GifWriter::new(FRAME_SIZE)?;
@@ -297,13 +339,13 @@ fn animate(
             draw_assignment(p, &f.robots, &f.targets, &[], &f.paths, &options)
         })?;
         let delay = if i + 1 == steps.len() { 150 } else { 8 };
-        gif.add_png(&dir.path(&png), delay)?;
+        gif.add_png(&dir.staged(&png)?, delay)?;
         written.push(format!("frames_{stem}/{png}"));
         bar.inc(1);
     }
     bar.finish();
     let name = format!("run_{stem}.gif");
-    write_atomic(&out.path(&name), &gif.finish()?)?;
+    out.write(&name, &gif.finish()?)?;
     written.push(name);
     Ok(written)
 }

@@ -77,7 +77,12 @@ pub struct TrainArgs {
     pub lr_end: f64,
     /// Time constant of an exponential or inverse learning-rate schedule, as a fraction of
     /// the run.
-    #[arg(long, default_value_t = 0.5, value_name = "FRACTION")]
+    #[arg(
+        allow_negative_numbers = true,
+        long,
+        default_value_t = 0.5,
+        value_name = "FRACTION"
+    )]
     pub lr_tau: f64,
     /// Neighbourhood radius sigma at the start (default: half the larger side of the map).
     #[arg(allow_negative_numbers = true, long, value_name = "S")]
@@ -89,7 +94,12 @@ pub struct TrainArgs {
     #[arg(allow_negative_numbers = true, long, value_name = "S")]
     pub sigma_end: Option<f64>,
     /// Time constant of an exponential or inverse sigma schedule, as a fraction of the run.
-    #[arg(long, default_value_t = 0.5, value_name = "FRACTION")]
+    #[arg(
+        allow_negative_numbers = true,
+        long,
+        default_value_t = 0.5,
+        value_name = "FRACTION"
+    )]
     pub sigma_tau: f64,
     /// What the schedules' time counts (default: iterations online, epochs in batch).
     #[arg(long, value_enum)]
@@ -101,7 +111,12 @@ pub struct TrainArgs {
     #[arg(long, value_enum, default_value_t = InitArg::Pca)]
     pub init: InitArg,
     /// The value of every weight with `--init constant`.
-    #[arg(long, default_value_t = 0.5, value_name = "V")]
+    #[arg(
+        allow_negative_numbers = true,
+        long,
+        default_value_t = 0.5,
+        value_name = "V"
+    )]
     pub init_value: f32,
     /// Distance between samples and codebook vectors.
     #[arg(long, value_enum, default_value_t = DistanceArg::Euclidean)]
@@ -388,6 +403,8 @@ fn parse_image(text: &str) -> Result<(usize, usize)> {
 /// vote the labels, write the results.
 pub(crate) fn run(args: TrainArgs) -> Result<()> {
     let plan = TrainPlan::from_args(args)?;
+    // The output folder is locked and checked writable before the data are read.
+    plan.out.begin("train")?;
     let progress = Progress::new(plan.quiet);
     let data = plan.input.load()?;
     let samples = plan.input.samples(&data)?;

@@ -22,7 +22,8 @@ pub enum Method {
     Exact,
     /// A uniformly random arrangement.
     Random,
-    /// All three.
+    /// All three (without the random arrangement when the instance has demands, which it
+    /// does not support).
     All,
 }
 

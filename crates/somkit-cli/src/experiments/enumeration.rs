@@ -34,10 +34,10 @@ pub struct Ranked {
     pub cheaper: u64,
     /// Exact percentile: 100 · cheaper / count.
     pub percentile: f64,
-    /// z-score (cost − mean) / std.
-    pub z_score: f64,
-    /// The normal approximation of the percentile, 100 · Φ(z).
-    pub normal_percentile: f64,
+    /// z-score (cost − mean) / std; `None` when every arrangement costs the same.
+    pub z_score: Option<f64>,
+    /// The normal approximation of the percentile, 100 · Φ(z); `None` without a z-score.
+    pub normal_percentile: Option<f64>,
 }
 
 /// The histogram as written to JSON.
@@ -55,20 +55,22 @@ pub struct HistogramOut {
     pub counts: Vec<u64>,
 }
 
-/// The Anderson–Darling result as written to JSON.
+/// The Anderson–Darling result as written to JSON. The numbers are `None` (`null`) when
+/// the test cannot run: fewer than 3 arrangements, or every arrangement costs the same;
+/// the reading then says why.
 #[derive(Debug, Clone, Serialize)]
 pub struct NormalityOut {
     /// What was tested: every arrangement's cost, or a random sample of them.
     pub sample: String,
     pub n: usize,
     /// A².
-    pub statistic: f64,
+    pub statistic: Option<f64>,
     /// A*² (small-sample adjusted).
-    pub adjusted: f64,
+    pub adjusted: Option<f64>,
     /// p-value under the null hypothesis that the costs are normal.
-    pub p_value: f64,
+    pub p_value: Option<f64>,
     /// Whether normality is rejected at the 5 % level (p < 0.05).
-    pub rejects_normality_at_5_percent: bool,
+    pub rejects_normality_at_5_percent: Option<bool>,
     /// The reading in words.
     pub reading: String,
 }
@@ -159,6 +161,7 @@ pub fn analyse(
     params: &KNeuronParams,
     seed: u64,
 ) -> Result<EnumerationSummary> {
+    check_enumerable(inst)?;
     let som = KNeuronSom::new(params.clone())?
         .solve(inst)
         .context("the SOM failed")?;
@@ -190,7 +193,7 @@ pub fn analyse(
             edges: h.edges(),
             counts: h.counts.clone(),
         },
-        anderson_darling: normality(&costs)?,
+        anderson_darling: normality(&costs),
         optimum: ranked(&e, 0, &opt.assignment),
         som: ranked(&e, 1, &som.assignment),
         som_epochs: som.epochs,
@@ -206,14 +209,14 @@ pub fn analyse(
 /// Where the `i`-th queried arrangement `a` stands.
 fn ranked(e: &Enumeration, i: usize, a: &Assignment) -> Ranked {
     let r = &e.ranks[i];
-    let z = stats::z_score(r.cost, e.mean, e.std_dev);
+    let z = (e.std_dev > 0.0).then(|| stats::z_score(r.cost, e.mean, e.std_dev));
     Ranked {
         cost: r.cost,
         assignment: a.targets().to_vec(),
         cheaper: r.cheaper,
         percentile: r.percentile(),
         z_score: z,
-        normal_percentile: 100.0 * stats::normal_cdf(z),
+        normal_percentile: z.map(|z| 100.0 * stats::normal_cdf(z)),
     }
 }
 
@@ -243,9 +246,50 @@ fn tested_costs(inst: &Instance, seed: u64) -> Result<TestedCosts> {
     })
 }
 
-/// The Anderson–Darling test of the costs, with its reading in words.
-fn normality(costs: &TestedCosts) -> Result<NormalityOut> {
-    let ad = stats::anderson_darling(&costs.values).context("cannot run the normality test")?;
+/// Refuses, naming the reason and what to do, an instance the enumeration cannot take:
+/// fewer robots than targets, or target demands.
+fn check_enumerable(inst: &Instance) -> Result<()> {
+    inst.check_cover()
+        .context("cannot enumerate the arrangements: every target needs a robot")?;
+    if inst.demands().is_some() {
+        anyhow::bail!(
+            "cannot enumerate an instance with target demands: an arrangement gives every target at least one robot, and the enumeration does not count demands; leave out \"demands\" to enumerate the instance, or solve it with `somkit assign --method exact`"
+        );
+    }
+    Ok(())
+}
+
+/// The Anderson–Darling test of the costs, with its reading in words; when the test cannot
+/// run (fewer than 3 costs, or all equal), no numbers and the reason.
+fn normality(costs: &TestedCosts) -> NormalityOut {
+    let not_run = |why: String| NormalityOut {
+        sample: costs.what.clone(),
+        n: costs.values.len(),
+        statistic: None,
+        adjusted: None,
+        p_value: None,
+        rejects_normality_at_5_percent: None,
+        reading: format!("not run: {why}"),
+    };
+    let (lo, hi) = costs
+        .values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &c| {
+            (lo.min(c), hi.max(c))
+        });
+    if costs.values.len() < 3 {
+        return not_run(format!(
+            "the test needs at least 3 arrangements, the instance has {}",
+            costs.values.len()
+        ));
+    }
+    if lo == hi {
+        return not_run(format!("every arrangement costs the same ({lo})"));
+    }
+    let ad = match stats::anderson_darling(&costs.values) {
+        Ok(ad) => ad,
+        Err(e) => return not_run(e.to_string()),
+    };
     let rejects = ad.rejects_normality(0.05);
     let reading = if rejects {
         format!(
@@ -255,15 +299,15 @@ fn normality(costs: &TestedCosts) -> Result<NormalityOut> {
     } else {
         format!("p = {} ≥ 0.05: no evidence against normality (it is not rejected, which does not prove it)", small(ad.p_value))
     };
-    Ok(NormalityOut {
+    NormalityOut {
         sample: costs.what.clone(),
         n: ad.n,
-        statistic: ad.statistic,
-        adjusted: ad.adjusted,
-        p_value: ad.p_value,
-        rejects_normality_at_5_percent: rejects,
+        statistic: Some(ad.statistic),
+        adjusted: Some(ad.adjusted),
+        p_value: Some(ad.p_value),
+        rejects_normality_at_5_percent: Some(rejects),
         reading,
-    })
+    }
 }
 
 /// The normal QQ points of `costs`, thinned to at most [`QQ_POINTS`].
@@ -321,11 +365,12 @@ pub fn draw(out: &OutDir, prefix: &str, r: &EnumerationSummary) -> Result<(Strin
             &t,
             &s,
             &QqOptions {
-                title: format!(
-                    "Normal QQ plot, A² = {:.3}, p = {}",
-                    r.anderson_darling.statistic,
-                    small(r.anderson_darling.p_value)
-                ),
+                title: match (r.anderson_darling.statistic, r.anderson_darling.p_value) {
+                    (Some(a2), Some(p)) => {
+                        format!("Normal QQ plot, A² = {a2:.3}, p = {}", small(p))
+                    }
+                    _ => "Normal QQ plot (no normality test)".to_string(),
+                },
                 x_label: "standard normal quantile".into(),
                 y_label: "total travelling distance".into(),
                 ..QqOptions::default()

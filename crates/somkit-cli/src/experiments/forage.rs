@@ -13,7 +13,7 @@ use somkit_forage::{Method, MethodConfig, RunResult, Scenario};
 use somkit_viz::{draw_forage, ForageOptions, ForageScene};
 
 use crate::animation::GifWriter;
-use crate::output::{write_atomic, OutDir};
+use crate::output::OutDir;
 use crate::progress::Progress;
 use crate::table::{num, Table};
 
@@ -276,20 +276,20 @@ pub fn animate(
             .collect()
     };
     let name = run.method.name();
-    let dir = OutDir::new(out.path(&format!("frames_{name}")), false);
+    let dir = out.sub(&format!("frames_{name}"));
     let mut gif = GifWriter::new(PICTURE_SIZE)?;
     let mut written = Vec::with_capacity(steps.len() + 1);
     let mut bar = progress.bar(steps.len() as u64, "frames");
     for (i, &s) in steps.iter().enumerate() {
         let png = draw_at(&dir, &format!("frame_{i:04}"), scenario, run, s)?;
         let delay = if i + 1 == steps.len() { 150 } else { 10 };
-        gif.add_png(&dir.path(&png), delay)?;
+        gif.add_png(&dir.staged(&png)?, delay)?;
         written.push(format!("frames_{name}/{png}"));
         bar.inc(1);
     }
     bar.finish();
     let gif_name = format!("forage_{name}.gif");
-    write_atomic(&out.path(&gif_name), &gif.finish()?)?;
+    out.write(&gif_name, &gif.finish()?)?;
     written.push(gif_name);
     Ok(written)
 }

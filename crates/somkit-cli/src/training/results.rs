@@ -33,10 +33,12 @@ pub struct Summary<'a> {
     pub distributed: Option<Value>,
 }
 
-/// Writes the model, the pictures and `metrics.json` into the plan's folder, then prints
-/// the summary table, or the metrics with `--json`.
+/// Writes the model, the pictures and `metrics.json` into the plan's folder (taking hold
+/// of it, unless the run did so when it started) and commits them, then prints the summary
+/// table, or the metrics with `--json`.
 pub fn write_results(som: &Som, s: &Summary, progress: &Progress) -> Result<()> {
     let out = &s.plan.out;
+    out.begin("train")?;
     out.write(MODEL_FILE, &som.to_bytes())
         .with_context(|| format!("cannot save the model in {}", out.root().display()))?;
     let mut files = vec![MODEL_FILE.to_string()];
@@ -45,6 +47,7 @@ pub fn write_results(som: &Som, s: &Summary, progress: &Progress) -> Result<()> 
     }
     let metrics = metrics(som, s, &files);
     out.write_json("metrics.json", &metrics)?;
+    out.commit()?;
     if s.plan.json {
         print_json(&metrics);
         return Ok(());

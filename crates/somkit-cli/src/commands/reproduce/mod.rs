@@ -145,11 +145,13 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     let data = DataDir::locate(args.data.data_dir.as_deref())?;
     let progress = Progress::new(args.common.quiet);
     let out = OutDir::new(args.common.out_dir("out/report"), args.common.svg);
+    out.begin("reproduce")?;
     let total = Instant::now();
     let result = runner::reproduce(&plan, &data, &out, &progress)?;
     let md = markdown::document(&result, total.elapsed().as_secs_f64());
     out.write_json("reproduce.json", &result)?;
     out.write("REPORT.md", md.as_bytes())?;
+    out.commit()?;
     if args.common.json {
         print_json(&serde_json::json!({
             "report": out.path("REPORT.md"),

@@ -219,7 +219,7 @@ fn case7_ranks(t: &mut Table, c: &Case) {
             "{corrected:.2} = ({} − {})/{}",
             CASE7.som, CASE7.mean, CASE7.std
         ),
-        num(e.som.z_score, 2),
+        num(e.som.z_score.unwrap_or(f64::NAN), 2),
     ])
     .row([
         "share of arrangements cheaper than the SOM".to_string(),
@@ -233,8 +233,9 @@ fn case7_ranks(t: &mut Table, c: &Case) {
             100.0 * stats::normal_cdf(corrected)
         ),
         format!(
-            "{:.2} % exact ({:.2} % normal approximation)",
-            e.som.percentile, e.som.normal_percentile
+            "{:.2} % exact ({} % normal approximation)",
+            e.som.percentile,
+            num(e.som.normal_percentile.unwrap_or(f64::NAN), 2)
         ),
     ])
     .row([
@@ -247,10 +248,10 @@ fn case7_ranks(t: &mut Table, c: &Case) {
         "Anderson–Darling".to_string(),
         "'reject H0 at 0.005, so normal'".into(),
         "rejecting H0 means not normal".into(),
-        format!(
-            "A² = {:.3} over {}: {}",
-            ad.statistic, ad.sample, ad.reading
-        ),
+        match ad.statistic {
+            Some(a2) => format!("A² = {a2:.3} over {}: {}", ad.sample, ad.reading),
+            None => format!("over {}: {}", ad.sample, ad.reading),
+        },
     ]);
 }
 
