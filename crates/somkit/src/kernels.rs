@@ -299,13 +299,25 @@ mod x86 {
                     }
                     i += LANES;
                 }
+                // The tail's whole vectors go to the lanes the scalar definition gives them.
+                let mut q = 0;
+                while i + 16 <= a.len() {
+                    // SAFETY: i + 16 <= len of both slices.
+                    unsafe {
+                        let xa = _mm512_loadu_ps(pa.add(i));
+                        let xb = _mm512_loadu_ps(pb.add(i));
+                        acc_v[q] = $body512(xa, xb, acc_v[q]);
+                    }
+                    i += 16;
+                    q += 1;
+                }
                 let mut acc = [0f32; LANES];
                 for (q, v) in acc_v.iter().enumerate() {
                     // SAFETY: acc holds 64 floats.
                     unsafe { _mm512_storeu_ps(acc.as_mut_ptr().add(16 * q), *v) };
                 }
-                for (j, (x, y)) in a[split..].iter().zip(&b[split..]).enumerate() {
-                    acc[j] = $scalar(*x, *y, acc[j]);
+                for (j, (x, y)) in a[i..].iter().zip(&b[i..]).enumerate() {
+                    acc[i - split + j] = $scalar(*x, *y, acc[i - split + j]);
                 }
                 combine(acc)
             }
@@ -328,13 +340,25 @@ mod x86 {
                     }
                     i += LANES;
                 }
+                // The tail's whole vectors go to the lanes the scalar definition gives them.
+                let mut q = 0;
+                while i + 8 <= a.len() {
+                    // SAFETY: i + 8 <= len of both slices.
+                    unsafe {
+                        let xa = _mm256_loadu_ps(pa.add(i));
+                        let xb = _mm256_loadu_ps(pb.add(i));
+                        acc_v[q] = $body256(xa, xb, acc_v[q]);
+                    }
+                    i += 8;
+                    q += 1;
+                }
                 let mut acc = [0f32; LANES];
                 for (q, v) in acc_v.iter().enumerate() {
                     // SAFETY: acc holds 64 floats.
                     unsafe { _mm256_storeu_ps(acc.as_mut_ptr().add(8 * q), *v) };
                 }
-                for (j, (x, y)) in a[split..].iter().zip(&b[split..]).enumerate() {
-                    acc[j] = $scalar(*x, *y, acc[j]);
+                for (j, (x, y)) in a[i..].iter().zip(&b[i..]).enumerate() {
+                    acc[i - split + j] = $scalar(*x, *y, acc[i - split + j]);
                 }
                 combine(acc)
             }
@@ -362,87 +386,74 @@ mod x86 {
         }
     );
 
-    /// The update of the vector's tail and its lanes of the distance, as the scalar
-    /// definition does them.
+    /// The update of the vector's last components (fewer than one vector) and their lanes
+    /// of the distance, as the scalar definition does them; `acc` starts at their lane.
     #[inline(always)]
-    fn tail(w: &mut [f32], x: &[f32], s: f32, y: &[f32], acc: &mut [f32; LANES]) {
+    fn tail(w: &mut [f32], x: &[f32], s: f32, y: &[f32], acc: &mut [f32]) {
         for (j, ((wi, xi), yi)) in w.iter_mut().zip(x).zip(y).enumerate() {
             *wi = pulled(*wi, *xi, s);
             acc[j] = fma_square_diff(*yi, *wi, acc[j]);
         }
     }
 
+    /// One AVX-512 vector of the fused pass at `at`: pull, flush, store, accumulate.
+    ///
+    /// # Safety
+    /// `at + 16` must not exceed the length of the three slices behind the pointers.
+    #[target_feature(enable = "avx512f")]
+    #[inline]
+    unsafe fn pull_then_distance_vector512(
+        (pw, px, py): (*mut f32, *const f32, *const f32),
+        at: usize,
+        step: __m512,
+        acc: __m512,
+    ) -> __m512 {
+        let floor = _mm512_set1_ps(WEIGHT_FLOOR);
+        let zero = _mm512_setzero_ps();
+        // SAFETY: the caller keeps at + 16 within the slices.
+        unsafe {
+            let wv = _mm512_loadu_ps(pw.add(at));
+            let xv = _mm512_loadu_ps(px.add(at));
+            let yv = _mm512_loadu_ps(py.add(at));
+            let r = _mm512_add_ps(wv, _mm512_mul_ps(step, _mm512_sub_ps(xv, wv)));
+            let tiny = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(_mm512_abs_ps(r), floor);
+            let r = _mm512_mask_mov_ps(r, tiny, zero);
+            _mm512_storeu_ps(pw.add(at), r);
+            let d = _mm512_sub_ps(yv, r);
+            _mm512_fmadd_ps(d, d, acc)
+        }
+    }
+
     /// AVX-512 version of [`super::pull_then_distance`].
     #[target_feature(enable = "avx512f")]
     pub(super) unsafe fn pull_then_distance512(w: &mut [f32], x: &[f32], s: f32, y: &[f32]) -> f32 {
-        let split = w.len() / LANES * LANES;
-        let (pw, px, py) = (w.as_mut_ptr(), x.as_ptr(), y.as_ptr());
+        let n = w.len();
+        let split = n / LANES * LANES;
+        let ptrs = (w.as_mut_ptr(), x.as_ptr(), y.as_ptr());
         let step = _mm512_set1_ps(s);
-        let floor = _mm512_set1_ps(WEIGHT_FLOOR);
-        let zero = _mm512_setzero_ps();
-        let mut acc_v = [zero; 4];
+        let mut acc_v = [_mm512_setzero_ps(); 4];
         let mut i = 0;
         while i < split {
             for (q, acc) in acc_v.iter_mut().enumerate() {
                 // SAFETY: i + 16q + 16 <= split <= len of the three slices.
-                unsafe {
-                    let at = i + 16 * q;
-                    let wv = _mm512_loadu_ps(pw.add(at));
-                    let xv = _mm512_loadu_ps(px.add(at));
-                    let yv = _mm512_loadu_ps(py.add(at));
-                    let r = _mm512_add_ps(wv, _mm512_mul_ps(step, _mm512_sub_ps(xv, wv)));
-                    let tiny = _mm512_cmp_ps_mask::<_CMP_LT_OQ>(_mm512_abs_ps(r), floor);
-                    let r = _mm512_mask_mov_ps(r, tiny, zero);
-                    _mm512_storeu_ps(pw.add(at), r);
-                    let d = _mm512_sub_ps(yv, r);
-                    *acc = _mm512_fmadd_ps(d, d, *acc);
-                }
+                *acc = unsafe { pull_then_distance_vector512(ptrs, i + 16 * q, step, *acc) };
             }
             i += LANES;
+        }
+        // The tail's whole vectors go to the lanes the scalar definition gives them.
+        let mut q = 0;
+        while i + 16 <= n {
+            // SAFETY: i + 16 <= len of the three slices.
+            acc_v[q] = unsafe { pull_then_distance_vector512(ptrs, i, step, acc_v[q]) };
+            i += 16;
+            q += 1;
         }
         let mut acc = [0f32; LANES];
         for (q, v) in acc_v.iter().enumerate() {
             // SAFETY: acc holds 64 floats.
             unsafe { _mm512_storeu_ps(acc.as_mut_ptr().add(16 * q), *v) };
         }
-        tail(&mut w[split..], &x[split..], s, &y[split..], &mut acc);
-        combine(acc)
-    }
-
-    /// AVX2 + FMA version of [`super::pull_then_distance`].
-    #[target_feature(enable = "avx2,fma")]
-    pub(super) unsafe fn pull_then_distance256(w: &mut [f32], x: &[f32], s: f32, y: &[f32]) -> f32 {
-        let split = w.len() / LANES * LANES;
-        let (pw, px, py) = (w.as_mut_ptr(), x.as_ptr(), y.as_ptr());
-        let step = _mm256_set1_ps(s);
-        let floor = _mm256_set1_ps(WEIGHT_FLOOR);
-        let magnitude = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fff_ffff));
-        let mut acc_v = [_mm256_setzero_ps(); 8];
-        let mut i = 0;
-        while i < split {
-            for (q, acc) in acc_v.iter_mut().enumerate() {
-                // SAFETY: i + 8q + 8 <= split <= len of the three slices.
-                unsafe {
-                    let at = i + 8 * q;
-                    let wv = _mm256_loadu_ps(pw.add(at));
-                    let xv = _mm256_loadu_ps(px.add(at));
-                    let yv = _mm256_loadu_ps(py.add(at));
-                    let r = _mm256_add_ps(wv, _mm256_mul_ps(step, _mm256_sub_ps(xv, wv)));
-                    let tiny = _mm256_cmp_ps::<_CMP_LT_OQ>(_mm256_and_ps(r, magnitude), floor);
-                    let r = _mm256_andnot_ps(tiny, r);
-                    _mm256_storeu_ps(pw.add(at), r);
-                    let d = _mm256_sub_ps(yv, r);
-                    *acc = _mm256_fmadd_ps(d, d, *acc);
-                }
-            }
-            i += LANES;
-        }
-        let mut acc = [0f32; LANES];
-        for (q, v) in acc_v.iter().enumerate() {
-            // SAFETY: acc holds 64 floats.
-            unsafe { _mm256_storeu_ps(acc.as_mut_ptr().add(8 * q), *v) };
-        }
-        tail(&mut w[split..], &x[split..], s, &y[split..], &mut acc);
+        tail(&mut w[i..], &x[i..], s, &y[i..], &mut acc[i - split..]);
         combine(acc)
     }
 }
@@ -573,7 +584,12 @@ pub(crate) fn pull_then_distance(w: &mut [f32], x: &[f32], s: f32, y: &[f32]) ->
         Isa::Avx512 => unsafe { x86::pull_then_distance512(w, x, s, y) },
         // SAFETY: the feature was detected at run time.
         #[cfg(target_arch = "x86_64")]
-        Isa::Avx2 => unsafe { x86::pull_then_distance256(w, x, s, y) },
+        // Two passes: on AVX2 they ran faster than one fused pass (dimension 300: 1.05 s
+        // against 1.25 s of CPU time for an epoch of the TorchSOM bench case; 784: equal).
+        Isa::Avx2 => unsafe {
+            avx2::pull_towards(w, x, s);
+            x86::sqdist256(y, w)
+        },
         _ => pull_then_distance_scalar(w, x, s, y),
     }
 }

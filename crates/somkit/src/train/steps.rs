@@ -82,6 +82,7 @@ impl StepWeights {
             kernel,
             alpha: alpha as f32,
             threshold: STEP_FLOOR / alpha,
+            threshold32: at_least(STEP_FLOOR / alpha),
             sigma,
             s2: sigma * sigma,
             cut2: neighbourhood.cutoff().map(|c| {
@@ -129,8 +130,9 @@ impl StepWeights {
             1
         };
         if separable {
-            // Doubled offsets k: (k/2)².
-            axis_factors(1.0, 0.5, sigma, &mut self.by_offset);
+            // Doubled offsets k: (k/2)²; only even ones occur on rectangular grids.
+            let stride = if classes == 2 { 1 } else { 2 };
+            axis_factors_strided(1.0, 0.5, sigma, stride, &mut self.by_offset);
         }
         for class in 0..classes {
             // A row of this class: the winner's own, or one next to it.
@@ -158,6 +160,9 @@ struct Shape {
     alpha: f32,
     /// |h| below this gives a step below [`STEP_FLOOR`]: STEP_FLOOR / α.
     threshold: f64,
+    /// The smallest f32 not below `threshold`: for an f32 h, h < threshold32 exactly when
+    /// h < threshold, so the gaussian's loop can stay in f32 (and vectorise).
+    threshold32: f32,
     sigma: f64,
     s2: f64,
     cut2: Option<f64>,
@@ -185,15 +190,19 @@ impl Row<'_> {
         };
         let columns = self.col_factor.iter().zip(self.col_sq);
         match shape.kernel {
+            // Both factors are 0 or at least 2⁻⁶³: the product is 0 or normal.
+            Kernel::Gaussian if shape.cut2.is_none() => {
+                let (a, t, f) = (shape.alpha, shape.threshold32, self.factor);
+                for (o, g) in out.iter_mut().zip(self.col_factor) {
+                    let h = f * g;
+                    *o = if h < t { 0.0 } else { a * h };
+                }
+            }
             Kernel::Gaussian => {
+                let (a, t, f) = (shape.alpha, shape.threshold32, self.factor);
                 for (o, (g, q)) in out.iter_mut().zip(columns) {
-                    // Both factors are 0 or at least 2⁻⁶³: the product is 0 or normal.
-                    let h = if rs + q > cut2 { 0.0 } else { self.factor * g };
-                    *o = if (h as f64) < shape.threshold {
-                        0.0
-                    } else {
-                        shape.alpha * h
-                    };
+                    let h = if rs + q > cut2 { 0.0 } else { f * g };
+                    *o = if h < t { 0.0 } else { a * h };
                 }
             }
             Kernel::MexicanHat => {
@@ -225,10 +234,25 @@ impl Row<'_> {
     }
 }
 
+/// The smallest f32 that is not below `t` (+∞ above the largest f32).
+fn at_least(t: f64) -> f32 {
+    let r = t as f32;
+    if (r as f64) < t {
+        r.next_up()
+    } else {
+        r
+    }
+}
+
 /// `out[k]` = exp(−(k·unit)²·scale / (2σ²)) as f32, as the separable gaussian always
 /// computed it; 0 where below 2⁻⁶³, so that a product of two is 0 or normal.
 fn axis_factors(scale: f64, unit: f64, sigma: f64, out: &mut [f32]) {
-    for (k, slot) in out.iter_mut().enumerate() {
+    axis_factors_strided(scale, unit, sigma, 1, out);
+}
+
+/// [`axis_factors`] for every `stride`-th `k` only (the others are left as they are).
+fn axis_factors_strided(scale: f64, unit: f64, sigma: f64, stride: usize, out: &mut [f32]) {
+    for (k, slot) in out.iter_mut().enumerate().step_by(stride) {
         let d = k as f64 * unit;
         let g = gaussian(d * d * scale / (2.0 * sigma * sigma)) as f32;
         *slot = if g < WEIGHT_FLOOR { 0.0 } else { g };
@@ -298,6 +322,28 @@ fn reach(neighbourhood: &Neighbourhood, alpha: f64, sigma: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_f32_threshold_decides_as_the_f64_one() {
+        let mut t = 1.0e-30f64;
+        while t < 1.0e30 {
+            let up = at_least(t);
+            let h = t as f32;
+            for h in [
+                h.next_down(),
+                h,
+                h.next_up(),
+                up.next_down(),
+                up,
+                up.next_up(),
+            ] {
+                assert_eq!((h as f64) < t, h < up, "t = {t:e}, h = {h:e}");
+            }
+            t *= 1.37;
+        }
+        assert_eq!(at_least(f64::MAX), f32::INFINITY);
+        assert_eq!(at_least(0.5), 0.5);
+    }
 
     fn grids() -> Vec<Grid> {
         vec![
