@@ -79,7 +79,7 @@ impl<'a> Samples<'a> {
         let bound = max_magnitude(dim);
         // One comparison per value: NaN, ±inf and finite values beyond the bound all fail
         // `|v| <= bound`; only then is the cause told apart.
-        if let Some(pos) = values.iter().position(|v| !(v.abs() <= bound)) {
+        if let Some(pos) = values.iter().position(|v| v.is_nan() || v.abs() > bound) {
             let (row, col) = (pos / dim, pos % dim);
             return Err(if values[pos].is_nan() {
                 SomError::MissingValue { row, col }

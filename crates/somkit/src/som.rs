@@ -28,7 +28,7 @@ pub const DEFAULT_MEMORY_LIMIT: u128 = 16 << 30;
 /// [`crate::data::max_magnitude`]`(dim)`.
 pub(crate) fn check_weights(what: &'static str, codebook: &[f32], dim: usize) -> Result<()> {
     let bound = crate::data::max_magnitude(dim);
-    match codebook.iter().position(|v| !(v.abs() <= bound)) {
+    match codebook.iter().position(|v| v.is_nan() || v.abs() > bound) {
         None => Ok(()),
         Some(pos) => Err(SomError::WeightOutOfRange {
             what,
