@@ -118,7 +118,10 @@ fn csv_square_wide_and_tall_match_brute_force_both_ways() {
             check(&v, &m, maximise);
         }
     }
-    assert_eq!(files(&dir.path().join("out")), ["result.json"]);
+    assert_eq!(
+        files(&dir.path().join("out")),
+        [".somkit.json", "result.json"]
+    );
 }
 
 #[test]

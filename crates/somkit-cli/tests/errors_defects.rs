@@ -62,7 +62,7 @@ pub fn cases() -> Vec<Case> {
             fixture: |d| drop(write(d, "b.json", "{\"robots\": [[0, 1e152], [1, 1]], \"targets\": [[0.5, 0.5], [0.1, 0.9]]}\n")),
             args: &["assign", "--instance", "b.json", "--method", "exact", "--out", "out"],
             code: 1,
-            message: "somkit: error: cannot draw assignment_exact.png: invalid robots: point 0 at (0, 1e152) is not finite or beyond ±1e150, the largest magnitude a picture can draw",
+            message: "somkit: error: bad instance file b.json: robot 0 has the coordinate y = 1e152, beyond ±1e100, the largest coordinate magnitude (squared distances must stay finite in f64): rescale the coordinates",
         },
         Case {
             test: "d3_a_scenario_beyond_the_coordinate_bound_is_refused_before_it_runs",
@@ -70,7 +70,7 @@ pub fn cases() -> Vec<Case> {
             fixture: |d| drop(write(d, "s.json", "{\"robots\": [[0.1, 1e300], [0.9, 0.9]], \"targets\": [[0.5, 0.5]], \"speed\": 0.01, \"max_steps\": 50}\n")),
             args: &["simulate", "--scenario", "s.json", "--frames", "0", "--out", "out"],
             code: 1,
-            message: "somkit: error: bad scenario file s.json: invalid scenario: robot 0 at (0.1, 1e300) lies beyond ±1e150, the largest coordinate a scenario may use",
+            message: "somkit: error: bad scenario file s.json: robot 0 has the coordinate y = 1e300, beyond ±1e100, the largest coordinate magnitude (squared distances must stay finite in f64): rescale the coordinates",
         },
         Case {
             test: "d7_pca_memory_refusal_names_the_covariance_and_the_way_out",
@@ -156,7 +156,7 @@ pub fn cases() -> Vec<Case> {
             fixture: |d| scenario(d, ", \"events\": [{\"type\": \"new_target\", \"at\": 5, \"position\": [1e300, 0]}]"),
             args: &["simulate", "--scenario", "s.json", "--frames", "0", "--out", "out"],
             code: 1,
-            message: "somkit: error: bad scenario file s.json: invalid scenario: target 1 at (1e300, 0) lies beyond ±1e150, the largest coordinate a scenario may use",
+            message: "somkit: error: bad scenario file s.json: target 1 has the coordinate x = 1e300, beyond ±1e100, the largest coordinate magnitude (squared distances must stay finite in f64): rescale the coordinates",
         },
         Case {
             test: "d16_a_far_away_waypoint_is_refused",

@@ -48,7 +48,11 @@ fn shoot_collects_trains_evaluates_and_draws() {
         .iter()
         .map(|f| f.as_str().unwrap().to_string())
         .collect();
-    listed.extend(["collection.json".into(), "shoot.json".into()]);
+    listed.extend([
+        ".somkit.json".into(),
+        "collection.json".into(),
+        "shoot.json".into(),
+    ]);
     listed.sort();
     assert_eq!(files(dir.path()), listed);
     assert!(listed.contains(&"rbf_units.png".to_string()));

@@ -51,6 +51,8 @@ pub struct CostFile {
 
 /// Runs `somkit assign --costs FILE`: solves, writes `result.json`, prints JSON or a table.
 pub fn run(path: &Path, args: &CostsArgs, common: &Common) -> Result<()> {
+    let out = OutDir::new(common.out_dir("out/assign"), common.svg);
+    out.begin("assign")?;
     let matrix = read(path)?;
     let goal = if args.maximize {
         Goal::Maximise
@@ -67,8 +69,8 @@ pub fn run(path: &Path, args: &CostsArgs, common: &Common) -> Result<()> {
         )
     })?;
     let obj = result_json(path, &matrix, goal, &solution);
-    let out = OutDir::new(common.out_dir("out/assign"), common.svg);
     out.write_json("result.json", &obj)?;
+    out.commit()?;
     if common.json {
         print_json(&obj);
     } else {

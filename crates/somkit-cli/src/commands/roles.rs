@@ -112,8 +112,10 @@ pub fn run(args: RolesArgs) -> Result<()> {
     let plan = args.plan()?;
     let progress = Progress::new(args.common.quiet || args.common.json);
     let out = OutDir::new(args.common.out_dir("out/roles"), args.common.svg);
+    out.begin("roles")?;
     let result = experiment(&plan, &out, &progress)?;
     let path = out.write_json("roles.json", &result)?;
+    out.commit()?;
     let files = pictures(&result);
     if args.common.json {
         print_json(&json!({

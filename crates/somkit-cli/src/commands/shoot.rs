@@ -134,8 +134,10 @@ pub fn run(args: ShootArgs) -> Result<()> {
         .transpose()?;
     let progress = Progress::new(args.common.quiet || args.common.json);
     let out = OutDir::new(args.common.out_dir("out/shoot"), args.common.svg);
+    out.begin("shoot")?;
     let result = experiment(&plan, collection, &out, &progress)?;
     let path = out.write_json("shoot.json", &result)?;
+    out.commit()?;
     if args.common.json {
         print_json(&json!({
             "collection": result.collection,

@@ -209,7 +209,11 @@ impl Som {
     /// finite.
     fn check_finite(&self, epoch: usize) -> Result<()> {
         let bound = crate::data::max_magnitude(self.dim());
-        match self.codebook().iter().position(|w| w.is_nan() || w.abs() > bound) {
+        match self
+            .codebook()
+            .iter()
+            .position(|w| w.is_nan() || w.abs() > bound)
+        {
             None => Ok(()),
             Some(pos) => Err(SomError::Diverged {
                 epoch,
