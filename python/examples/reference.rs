@@ -86,7 +86,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .with_distance(somkit::VectorDistance::Manhattan);
     let order: Vec<usize> = (0..700).map(|s| (s * 113 + 5) % 300).collect();
     TrainConfig::online(1)
-        .learning_rate(Schedule::inverse(0.4, 1.5))
+        .learning_rate(Schedule::inverse(0.05, 1.5))
         .radius(Schedule::exponential(3.0, 2.0))
         .neighbourhood(Neighbourhood::new(Kernel::MexicanHat))
         .time_unit(TimeUnit::Epoch)

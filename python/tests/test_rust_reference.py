@@ -84,7 +84,7 @@ def test_presentations(reference):
     som = Som.initialised(Grid.line(15), data, init="samples", seed=5,
                           distance="manhattan")
     order = (np.arange(700) * 113 + 5) % 300
-    som.train_presentations(data, order, learning_rate=Schedule.inverse(0.4, 1.5),
+    som.train_presentations(data, order, learning_rate=Schedule.inverse(0.05, 1.5),
                             radius=Schedule.exponential(3.0, 2.0),
                             neighbourhood="mexican_hat", time_unit="epoch")
     rust = load(reference, "presentations.som")
