@@ -1,6 +1,6 @@
 //! Tables 2–4 and the other experiments, ours beside the paper's.
 //!
-//! `cargo run --release -p somkit-forage --example tables -- [RUNS] [SEED] [EXPERIMENT...] [--methods a,b] [--repaired | --calibrated] [--random-k K]`
+//! `cargo run --release -p somkit-forage --example tables -- [RUNS] [SEED] [EXPERIMENT...] [--methods a,b] [--repaired | --calibrated | --tuned] [--random-k K]`
 use std::time::Instant;
 
 use somkit_forage::experiment::{run_experiment, Experiment};
@@ -18,12 +18,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     while let Some(a) = it.next() {
         if a == "--markdown" {
             markdown = true;
-        } else if a == "--repaired" || a == "--calibrated" {
+        } else if a == "--repaired" || a == "--calibrated" || a == "--tuned" {
             let k = config.random.rule;
-            config = if a == "--repaired" {
-                MethodConfig::repaired()
-            } else {
-                MethodConfig::calibrated()
+            config = match a.as_str() {
+                "--repaired" => MethodConfig::repaired(),
+                "--calibrated" => MethodConfig::calibrated(),
+                _ => MethodConfig::tuned(),
             };
             config.random.rule = k;
         } else if a == "--random-k" {

@@ -7,15 +7,17 @@
 //! one-sided u1, `F4c` / `F4t` the centre pull only while the candidate / the actual team is
 //! in one district, `mag` the magnitude premature test, `rel` a relative ε, `best` the
 //! best-ever output, `nochaos`, `elite` chaos keeps the elite, `gene` crossover at gene
-//! boundaries, `perbit` per-bit mutation, `l=N` the memory, `w2=X`, `repaired` and
-//! `calibrated` the presets, and `pcga` to run PCGA with the same GA options. Without
-//! variants a standard list runs.
+//! boundaries, `perbit` per-bit mutation, `l=N` the memory, `w2=X`, `floor=X` the field
+//! floor of the fuzzy product, `sw=X` the least width of u1's Gaussian, `repaired`,
+//! `calibrated` and `tuned` the presets, `pcga` to run PCGA with the same GA options as
+//! FCGA, and `pcga0` to run PCGA with the preset's own. Without variants a standard list
+//! runs.
 use somkit_forage::experiment::{run_experiment, Experiment};
 use somkit_forage::fuzzy::PullRule;
 use somkit_forage::ga::{CrossoverCut, EpsilonScale, GaOutput, MutationRule, PrematureTest};
 use somkit_forage::{Method, MethodConfig};
 
-const STANDARD: [&str; 12] = [
+const STANDARD: [&str; 14] = [
     "faithful",
     "r1",
     "F1",
@@ -28,18 +30,22 @@ const STANDARD: [&str; 12] = [
     "repaired+F4t",
     "calibrated",
     "calibrated+pcga",
+    "tuned",
+    "tuned+pcga0",
 ];
 
 /// The configuration and method a variant names.
 fn variant(spec: &str) -> Result<(MethodConfig, Method), String> {
     let mut c = MethodConfig::default();
     let mut method = Method::Fcga;
+    let mut keep_pcga_ga = false;
     for token in spec.split('+') {
         let f = c.fcga.fuzzy.as_mut().expect("FCGA has a fuzzy module");
         match token {
             "faithful" => {}
             "repaired" => c = MethodConfig::repaired(),
             "calibrated" => c = MethodConfig::calibrated(),
+            "tuned" => c = MethodConfig::tuned(),
             "r1" => c.run.reach_radius = 1.0,
             "F1" => f.circular_u2 = true,
             "F2" => f.penalty_outside = true,
@@ -54,12 +60,23 @@ fn variant(spec: &str) -> Result<(MethodConfig, Method), String> {
             "gene" => c.fcga.ga.cut = CrossoverCut::GeneBoundary,
             "perbit" => c.fcga.ga.mutation_rule = MutationRule::PerBit,
             "pcga" => method = Method::Pcga,
+            "pcga0" => {
+                // PCGA with its own GA options (those of the preset), not FCGA's.
+                method = Method::Pcga;
+                keep_pcga_ga = true;
+            }
             t if t.starts_with("l=") => f.memory = t[2..].parse().map_err(|e| format!("{e}"))?,
+            t if t.starts_with("floor=") => {
+                f.field_floor = t[6..].parse().map_err(|e| format!("{e}"))?
+            }
+            t if t.starts_with("sw=") => {
+                f.min_width = t[3..].parse().map_err(|e| format!("{e}"))?
+            }
             t if t.starts_with("w2=") => f.w2 = t[3..].parse().map_err(|e| format!("{e}"))?,
             t => return Err(format!("unknown option {t:?} in variant {spec:?}")),
         }
     }
-    if method == Method::Pcga {
+    if method == Method::Pcga && !keep_pcga_ga {
         c.pcga.ga = c.fcga.ga.clone();
     }
     Ok((c, method))

@@ -49,6 +49,17 @@ pub struct FuzzyParams {
     pub one_sided_u1: bool,
     /// F4: when the centre pull applies (default always, as eq. 18 is written).
     pub pull: PullRule,
+    /// The least sensed density the u1·u2·u3 product scales (default 0, eq. 18 as written):
+    /// a candidate cell that senses less counts as sensing this much. Eq. (18) leaves every
+    /// chromosome of a team that senses nothing with fitness 0 (or only the centre pull), so
+    /// the fuzzy terms, which are meant to spread the team out, decide nothing where no
+    /// target is sensed; a positive floor lets them rank such moves.
+    pub field_floor: f64,
+    /// The least width σ of u1's Gaussian once the memory holds information (default 0,
+    /// eq. 13 as written). σ is half the range of the last l dispersions, which a team that
+    /// holds its shape shrinks towards 0, and u1 then cancels any move that changes δ at
+    /// all: a floor keeps the Gaussian smooth. (While σ < 1e-6, u1 is 1 either way, R10.)
+    pub min_width: f64,
 }
 
 /// When the w2·u4 term of eq. (18) is added.
@@ -76,6 +87,8 @@ impl Default for FuzzyParams {
             penalty_outside: false,
             one_sided_u1: false,
             pull: PullRule::Always,
+            field_floor: 0.0,
+            min_width: 0.0,
         }
     }
 }
@@ -90,6 +103,20 @@ impl FuzzyParams {
                 reason: "must be finite and non-negative",
             });
         }
+        if !(self.field_floor.is_finite() && self.field_floor >= 0.0) {
+            return Err(ForageError::InvalidParameter {
+                name: "fuzzy.field_floor",
+                value: self.field_floor.to_string(),
+                reason: "must be finite and non-negative",
+            });
+        }
+        if !(self.min_width.is_finite() && self.min_width >= 0.0) {
+            return Err(ForageError::InvalidParameter {
+                name: "fuzzy.min_width",
+                value: self.min_width.to_string(),
+                reason: "must be finite and non-negative",
+            });
+        }
         if self.memory == 0 {
             return Err(ForageError::InvalidParameter {
                 name: "fuzzy.memory",
@@ -98,6 +125,16 @@ impl FuzzyParams {
             });
         }
         Ok(())
+    }
+
+    /// The width u1 uses for the memory's σ: σ itself below [`SIGMA_GUARD`] (u1 is then
+    /// 1), and at least [`FuzzyParams::min_width`] otherwise.
+    pub fn width(&self, sigma: f64) -> f64 {
+        if sigma < SIGMA_GUARD {
+            sigma
+        } else {
+            sigma.max(self.min_width)
+        }
     }
 }
 

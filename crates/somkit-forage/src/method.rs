@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{ForageError, Result};
 use crate::fuzzy::PullRule;
+use crate::ga::{GaOutput, PrematureTest};
 use crate::policy::{
     Assigner, AssignerKind, AssignerParams, Explorer, Genetic, GeneticParams, Oracle, RandomParams,
     RandomSearch, Sensed, Sweep,
@@ -106,6 +107,10 @@ impl FromStr for Method {
     }
 }
 
+/// The field floor of [`MethodConfig::tuned`]: below the weakest density a sensed target
+/// gives (A_t / R_t = 5 at the edge of its field), so any sensed target still outweighs it.
+pub const TUNED_FIELD_FLOOR: f64 = 2.0;
+
 /// How explore-then-assign explores.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -195,6 +200,36 @@ impl MethodConfig {
         let mut c = MethodConfig::repaired();
         if let Some(f) = c.fcga.fuzzy.as_mut() {
             f.pull = PullRule::TeamTogether;
+        }
+        c
+    }
+
+    /// [`MethodConfig::repaired`] with the fuzzy terms given a say where nothing is sensed
+    /// and the GA read as the specification's options allow: FCGA's u1·u2·u3 product scales
+    /// a sensed density of at least [`TUNED_FIELD_FLOOR`] (`FuzzyParams::field_floor`;
+    /// eq. 18 leaves a team that senses nothing with fitness 0 but for the centre pull, so
+    /// the dispersal terms decide nothing there), and both GAs (FCGA and PCGA alike) use the
+    /// magnitude premature test (R4) and output the best chromosome of the step (R8). The
+    /// centre pull is eq. (18) as written (on every chromosome). Chosen on seeds 7 and 8,
+    /// apart from the reported seed 1 (crate README).
+    ///
+    /// ```
+    /// use somkit_forage::ga::{GaOutput, PrematureTest};
+    /// use somkit_forage::{fuzzy::PullRule, MethodConfig};
+    /// let c = MethodConfig::tuned();
+    /// let f = c.fcga.fuzzy.as_ref().unwrap();
+    /// assert_eq!((f.field_floor, f.pull), (2.0, PullRule::Always));
+    /// assert_eq!(c.pcga.ga, c.fcga.ga);
+    /// assert_eq!((c.pcga.ga.premature_test, c.pcga.ga.output), (PrematureTest::Magnitude, GaOutput::BestEver));
+    /// ```
+    pub fn tuned() -> Self {
+        let mut c = MethodConfig::repaired();
+        if let Some(f) = c.fcga.fuzzy.as_mut() {
+            f.field_floor = TUNED_FIELD_FLOOR;
+        }
+        for ga in [&mut c.fcga.ga, &mut c.pcga.ga] {
+            ga.premature_test = PrematureTest::Magnitude;
+            ga.output = GaOutput::BestEver;
         }
         c
     }

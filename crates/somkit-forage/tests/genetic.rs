@@ -1,7 +1,7 @@
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use somkit_forage::fuzzy::{u1, u2, u3, u4, PullRule};
+use somkit_forage::fuzzy::{u1, u2, u3, u4, FuzzyParams, PullRule};
 use somkit_forage::ga::GaOutput;
 use somkit_forage::policy::{reference_fitness, Genetic, GeneticParams};
 use somkit_forage::{run, Cell, Dir8, Observation, Policy, Result, RunOptions, Scenario};
@@ -119,9 +119,13 @@ fn checked(params: GeneticParams, s: &Scenario) -> Checked {
 #[test]
 fn fcga_fitness_tables_match_the_equations_with_every_flag() {
     let s = fig5();
-    for flags in 0..24u32 {
+    for flags in 0..48u32 {
         let mut p = GeneticParams::fcga();
         let f = p.fuzzy.as_mut().unwrap();
+        if flags >= 24 {
+            f.field_floor = 2.0;
+            f.min_width = 0.02;
+        }
         f.circular_u2 = flags & 1 != 0;
         f.penalty_outside = flags & 2 != 0;
         f.one_sided_u1 = flags & 4 != 0;
@@ -129,7 +133,7 @@ fn fcga_fitness_tables_match_the_equations_with_every_flag() {
             PullRule::Always,
             PullRule::CandidateTogether,
             PullRule::TeamTogether,
-        ][(flags / 8) as usize];
+        ][(flags % 24 / 8) as usize];
         p.ga.generations = 5;
         let mut policy = checked(p, &s);
         let s = s.clone().with_max_steps(30).unwrap();
@@ -239,4 +243,76 @@ fn f4_on_the_team_adds_the_centre_pull_only_while_the_robots_share_a_district() 
     };
     run(&s, &mut probe, &RunOptions::default()).unwrap();
     assert!(probe.together_steps > 0 && probe.split_steps > 0);
+}
+
+/// Records, at the first step, the fitness of every chromosome under two planners.
+struct FloorProbe {
+    plain: Genetic,
+    floored: Genetic,
+    seen: Option<(Vec<f64>, Vec<f64>)>,
+}
+
+impl Policy for FloorProbe {
+    fn name(&self) -> String {
+        "floor probe".into()
+    }
+
+    fn moves(&mut self, obs: &Observation<'_>) -> Result<Vec<Option<Dir8>>> {
+        if self.seen.is_none() {
+            let all = |g: &Genetic| (0..512u64).map(|c| g.fitness(obs, c)).collect();
+            self.seen = Some((all(&self.plain), all(&self.floored)));
+        }
+        self.plain.moves(obs)
+    }
+}
+
+#[test]
+fn a_field_floor_lets_the_fuzzy_terms_rank_moves_where_nothing_is_sensed() {
+    // A split team (three districts) far from the only target: nothing is sensed.
+    let s = scenario(
+        r#"{"robots": [[2, 2], [18, 28], [2, 28]], "targets": [[18, 2]], "max_steps": 1}"#,
+    );
+    let mut plain = GeneticParams::fcga();
+    plain.fuzzy.as_mut().unwrap().pull = PullRule::TeamTogether;
+    let mut floored = plain.clone();
+    floored.fuzzy.as_mut().unwrap().field_floor = 2.0;
+    let mut probe = FloorProbe {
+        plain: Genetic::new(plain, 1).unwrap(),
+        floored: Genetic::new(floored, 1).unwrap(),
+        seen: None,
+    };
+    run(&s, &mut probe, &RunOptions::default()).unwrap();
+    let (plain, floored) = probe.seen.unwrap();
+    // Eq. (18) as written: every move of a split team that senses nothing scores 0 ...
+    assert!(plain.iter().all(|&v| v == 0.0), "{plain:?}");
+    // ... with the floor, u1·u2·u3 rank them: all robots one way (u2 = 0) scores nothing,
+    // spread directions score more.
+    let (lo, hi) = floored
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    assert!(hi > 0.0 && lo < hi, "{lo} {hi}");
+    let same_way = 0o222; // every robot north: u2 = 0
+    assert_eq!(floored[same_way], 0.0);
+}
+
+#[test]
+fn the_least_width_of_u1_applies_only_once_the_memory_holds_information() {
+    let mut f = FuzzyParams::default();
+    assert_eq!(f.width(1e-3), 1e-3, "eq. 13 as written");
+    f.min_width = 0.02;
+    assert_eq!(f.width(0.0), 0.0, "R10: no information yet, u1 = 1");
+    assert_eq!(f.width(1e-3), 0.02);
+    assert_eq!(f.width(0.05), 0.05);
+    for bad in [-1.0, f64::NAN, f64::INFINITY] {
+        let mut g = FuzzyParams {
+            min_width: bad,
+            ..FuzzyParams::default()
+        };
+        assert!(g.check().is_err(), "min_width {bad}");
+        g.min_width = 0.0;
+        g.field_floor = bad;
+        assert!(g.check().is_err(), "field_floor {bad}");
+    }
 }

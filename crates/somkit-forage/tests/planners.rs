@@ -12,12 +12,15 @@ fn every_planner_but_random_reaches_every_target_in_an_open_world() {
         ("defaults", MethodConfig::default()),
         ("repaired", MethodConfig::repaired()),
         ("calibrated", MethodConfig::calibrated()),
+        ("tuned", MethodConfig::tuned()),
     ];
     for (label, config) in configs {
         for method in Method::ALL {
             // Random search is not complete by design. FCGA is complete only as calibrated:
-            // with reach radius 0 it can circle a target, and with the centre pull on every
-            // chromosome it can park the team at the centre (both pinned below).
+            // with reach radius 0 it can circle a target, with the centre pull on every
+            // chromosome it can park the team at the centre (both pinned below), and tuned
+            // its sharp u1 and u3 can hold a robot out of a district where a target lies
+            // (crate README).
             if method == Method::Random || (method == Method::Fcga && label != "calibrated") {
                 continue;
             }

@@ -281,12 +281,12 @@ fn fuzzy_fitness(t: &StepTables, f: &FuzzyParams, code: u64) -> (f64, FuzzyTerms
         let slot = &mut per_district[p.district.min(63)];
         *slot += 1;
         most = most.max(*slot);
-        field += p.field;
+        field += p.field.max(f.field_floor);
         penalty += p.penalty;
         to_centre += p.to_centre;
     }
     let terms = FuzzyTerms {
-        u1: fuzzy::u1(delta, t.centre, t.width, n, f.one_sided_u1),
+        u1: fuzzy::u1(delta, t.centre, f.width(t.width), n, f.one_sided_u1),
         u2: fuzzy::u2(&codes[..n], f.circular_u2),
         u3: n as f64 / f64::from(most),
         u4: fuzzy::u4([to_centre]),
@@ -400,6 +400,10 @@ pub fn reference_fitness(
         } else {
             0.0
         };
+        let sensed = params
+            .fuzzy
+            .as_ref()
+            .map_or(sensed, |f| sensed.max(f.field_floor));
         let o = if obs.blocked(c) { 1.0 } else { 0.0 };
         (sensed, o * params.w1)
     };
@@ -410,7 +414,7 @@ pub fn reference_fitness(
     let codes: Vec<u8> = (0..n).map(|g| ((code >> (3 * g)) & 7) as u8).collect();
     let districts: Vec<usize> = cells.iter().map(|&c| obs.districts().of(&ws, c)).collect();
     let delta = fuzzy::dispersion(&cells, &ws);
-    let scale = fuzzy::u1(delta, memory.0, memory.1, n, f.one_sided_u1)
+    let scale = fuzzy::u1(delta, memory.0, f.width(memory.1), n, f.one_sided_u1)
         * fuzzy::u2(&codes, f.circular_u2)
         * fuzzy::u3(&districts, obs.districts().count());
     let candidate_u3 = fuzzy::u3(&districts, obs.districts().count());
