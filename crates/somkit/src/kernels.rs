@@ -322,7 +322,8 @@ mod x86 {
                 combine(acc)
             }
 
-            /// AVX2 + FMA version.
+            /// AVX2 + FMA version: the last partial vector is a masked load (its other
+            /// lanes add 0·0), and the halving tree runs in registers.
             #[target_feature(enable = "avx2,fma")]
             pub(super) unsafe fn $name256(a: &[f32], b: &[f32]) -> f32 {
                 let split = a.len() / LANES * LANES;
@@ -340,27 +341,30 @@ mod x86 {
                     }
                     i += LANES;
                 }
-                // The tail's whole vectors go to the lanes the scalar definition gives them.
-                let mut q = 0;
-                while i + 8 <= a.len() {
-                    // SAFETY: i + 8 <= len of both slices.
-                    unsafe {
-                        let xa = _mm256_loadu_ps(pa.add(i));
-                        let xb = _mm256_loadu_ps(pb.add(i));
-                        acc_v[q] = $body256(xa, xb, acc_v[q]);
+                // The tail's vectors go to the lanes the scalar definition gives them (a
+                // loop of constant length, so that the sums stay in registers).
+                let (whole, rest) = ((a.len() - split) / 8, (a.len() - split) % 8);
+                let mask = tail_mask256(rest);
+                for (q, acc) in acc_v.iter_mut().enumerate() {
+                    let at = split + 8 * q;
+                    if q < whole {
+                        // SAFETY: at + 8 <= len of both slices.
+                        unsafe {
+                            let xa = _mm256_loadu_ps(pa.add(at));
+                            let xb = _mm256_loadu_ps(pb.add(at));
+                            *acc = $body256(xa, xb, *acc);
+                        }
+                    } else if q == whole && rest > 0 {
+                        // SAFETY: the mask loads only the elements at..len of both slices.
+                        unsafe {
+                            let xa = _mm256_maskload_ps(pa.add(at), mask);
+                            let xb = _mm256_maskload_ps(pb.add(at), mask);
+                            *acc = $body256(xa, xb, *acc);
+                        }
                     }
-                    i += 8;
-                    q += 1;
                 }
-                let mut acc = [0f32; LANES];
-                for (q, v) in acc_v.iter().enumerate() {
-                    // SAFETY: acc holds 64 floats.
-                    unsafe { _mm256_storeu_ps(acc.as_mut_ptr().add(8 * q), *v) };
-                }
-                for (j, (x, y)) in a[i..].iter().zip(&b[i..]).enumerate() {
-                    acc[i - split + j] = $scalar(*x, *y, acc[i - split + j]);
-                }
-                combine(acc)
+                // SAFETY: the features are enabled on this function.
+                unsafe { combine256(acc_v) }
             }
         };
     }
@@ -385,6 +389,34 @@ mod x86 {
             _mm256_fmadd_ps(d, d, acc)
         }
     );
+
+    /// A mask of the first `n` (< 8) lanes.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    unsafe fn tail_mask256(n: usize) -> __m256i {
+        let lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+        _mm256_cmpgt_epi32(_mm256_set1_epi32(n as i32), lanes)
+    }
+
+    /// [`combine`] of the 64 lanes held by eight vectors (vector q: lanes 8q..8q + 8),
+    /// with the same additions in the same order, in registers.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    unsafe fn combine256(v: [__m256; 8]) -> f32 {
+        // Widths 32, 16, 8: whole vectors.
+        let a = [
+            _mm256_add_ps(v[0], v[4]),
+            _mm256_add_ps(v[1], v[5]),
+            _mm256_add_ps(v[2], v[6]),
+            _mm256_add_ps(v[3], v[7]),
+        ];
+        let b = [_mm256_add_ps(a[0], a[2]), _mm256_add_ps(a[1], a[3])];
+        let c = _mm256_add_ps(b[0], b[1]);
+        // Width 4: the two halves; 2: lanes 2, 3 onto 0, 1; 1: lane 1 onto 0.
+        let d = _mm_add_ps(_mm256_castps256_ps128(c), _mm256_extractf128_ps::<1>(c));
+        let e = _mm_add_ps(d, _mm_movehl_ps(d, d));
+        _mm_cvtss_f32(_mm_add_ss(e, _mm_movehdup_ps(e)))
+    }
 
     /// The update of the vector's last components (fewer than one vector) and their lanes
     /// of the distance, as the scalar definition does them; `acc` starts at their lane.
@@ -706,7 +738,7 @@ mod tests {
     fn every_instruction_set_gives_the_same_bits() {
         let a = wave(1000, 0.37);
         let b: Vec<f32> = (0..1000).map(|i| (i as f32 * 0.11).cos()).collect();
-        for n in [0usize, 5, 31, 32, 33, 100, 784, 1000] {
+        for n in (0usize..=136).chain([300, 784, 1000]) {
             let (a, b) = (&a[..n], &b[..n]);
             let want_dot = reduce_scalar(a, b, fma_product);
             let want_sq = reduce_scalar(a, b, fma_square_diff);
