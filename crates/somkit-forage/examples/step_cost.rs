@@ -39,7 +39,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let (short_steps, short_time) = timed(1)?;
     let (long_steps, long_time) = timed(steps)?;
-    let extra = long_steps.saturating_sub(short_steps).max(1);
+    if long_steps <= short_steps {
+        println!("{method}: {long_steps} steps at both caps (STEPS must exceed 1)");
+        return Ok(());
+    }
+    let extra = long_steps - short_steps;
     println!(
         "{method}: {long_steps} steps in {long_time:.3} s, {short_steps} in {short_time:.3} s: {:.1} µs per step",
         1e6 * (long_time - short_time) / extra as f64
