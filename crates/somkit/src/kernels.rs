@@ -32,6 +32,12 @@ pub(crate) const WEIGHT_FLOOR: f32 = f32::from_bits(0x2000_0000);
 /// difference of at least [`WEIGHT_FLOOR`] is a normal number).
 pub(crate) const STEP_FLOOR: f64 = 2.168_404_344_971_009e-19;
 
+/// A pull leaves every weight of magnitude at least this (2⁻³⁹) outside (0, [`WEIGHT_FLOOR`]),
+/// so the flush after it changes nothing: with |w| ≥ 2⁻³⁹ and p = s·(x − w) rounded, either
+/// |p| < |w|/2 and |w + p| > 2⁻⁴⁰, or |p| ≥ 2⁻⁴⁰, and then w and p are both multiples of
+/// 2⁻⁶³, so w + p is 0 or at least 2⁻⁶³ before rounding and after it.
+pub(crate) const CLEAR_FLOOR: f32 = f32::from_bits(0x2C00_0000);
+
 /// Dimensions up to this use the kernels that run across units.
 pub(crate) const SMALL_DIM: usize = 8;
 
@@ -114,6 +120,15 @@ mod generic {
     pub(super) fn pull_towards(w: &mut [f32], x: &[f32], s: f32) {
         for (wi, xi) in w.iter_mut().zip(x) {
             *wi = pulled(*wi, *xi, s);
+        }
+    }
+
+    /// [`pull_towards`] without the flush, for weights that it would not change (see
+    /// [`super::CLEAR_FLOOR`]).
+    #[inline(always)]
+    pub(super) fn pull_unflushed(w: &mut [f32], x: &[f32], s: f32) {
+        for (wi, xi) in w.iter_mut().zip(x) {
+            *wi += s * (*xi - *wi);
         }
     }
 
@@ -214,6 +229,13 @@ macro_rules! compiled_for {
             #[target_feature(enable = $features)]
             pub(super) unsafe fn pull_towards(w: &mut [f32], x: &[f32], s: f32) {
                 generic::pull_towards(w, x, s)
+            }
+
+            // Only the AVX2 version tracks clear units.
+            #[allow(dead_code)]
+            #[target_feature(enable = $features)]
+            pub(super) unsafe fn pull_unflushed(w: &mut [f32], x: &[f32], s: f32) {
+                generic::pull_unflushed(w, x, s)
             }
 
             #[target_feature(enable = $features)]
@@ -416,6 +438,60 @@ mod x86 {
         let d = _mm_add_ps(_mm256_castps256_ps128(c), _mm256_extractf128_ps::<1>(c));
         let e = _mm_add_ps(d, _mm_movehl_ps(d, d));
         _mm_cvtss_f32(_mm_add_ss(e, _mm_movehdup_ps(e)))
+    }
+
+    /// [`sqdist256`] of `a` and `b`, and the least value of `b` (NaN aside).
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn sqdist_min256(a: &[f32], b: &[f32]) -> (f32, f32) {
+        let split = a.len() / LANES * LANES;
+        let (pa, pb) = (a.as_ptr(), b.as_ptr());
+        let mut acc_v = [_mm256_setzero_ps(); 8];
+        let mut least = _mm256_set1_ps(f32::INFINITY);
+        let mut i = 0;
+        while i < split {
+            for (q, acc) in acc_v.iter_mut().enumerate() {
+                // SAFETY: i + 8q + 8 <= split <= len of both slices.
+                unsafe {
+                    let xa = _mm256_loadu_ps(pa.add(i + 8 * q));
+                    let xb = _mm256_loadu_ps(pb.add(i + 8 * q));
+                    least = _mm256_min_ps(xb, least);
+                    let d = _mm256_sub_ps(xa, xb);
+                    *acc = _mm256_fmadd_ps(d, d, *acc);
+                }
+            }
+            i += LANES;
+        }
+        let (whole, rest) = ((a.len() - split) / 8, (a.len() - split) % 8);
+        let mask = tail_mask256(rest);
+        for (q, acc) in acc_v.iter_mut().enumerate() {
+            let at = split + 8 * q;
+            if q < whole {
+                // SAFETY: at + 8 <= len of both slices.
+                unsafe {
+                    let xa = _mm256_loadu_ps(pa.add(at));
+                    let xb = _mm256_loadu_ps(pb.add(at));
+                    least = _mm256_min_ps(xb, least);
+                    let d = _mm256_sub_ps(xa, xb);
+                    *acc = _mm256_fmadd_ps(d, d, *acc);
+                }
+            } else if q == whole && rest > 0 {
+                // SAFETY: the mask loads only the elements at..len of both slices.
+                unsafe {
+                    let xa = _mm256_maskload_ps(pa.add(at), mask);
+                    let xb = _mm256_maskload_ps(pb.add(at), mask);
+                    let lanes = _mm256_blendv_ps(least, xb, _mm256_castsi256_ps(mask));
+                    least = _mm256_min_ps(lanes, least);
+                    let d = _mm256_sub_ps(xa, xb);
+                    *acc = _mm256_fmadd_ps(d, d, *acc);
+                }
+            }
+        }
+        let mut mins = [0f32; 8];
+        // SAFETY: mins holds 8 floats.
+        unsafe { _mm256_storeu_ps(mins.as_mut_ptr(), least) };
+        let least = mins.iter().fold(f32::INFINITY, |m, v| m.min(*v));
+        // SAFETY: the features are enabled on this function.
+        (unsafe { combine256(acc_v) }, least)
     }
 
     /// The update of the vector's last components (fewer than one vector) and their lanes
@@ -623,6 +699,34 @@ pub(crate) fn pull_then_distance(w: &mut [f32], x: &[f32], s: f32, y: &[f32]) ->
             x86::sqdist256(y, w)
         },
         _ => pull_then_distance_scalar(w, x, s, y),
+    }
+}
+
+/// [`pull_then_distance`] for a unit whose every weight is at least [`CLEAR_FLOOR`] when
+/// `clear` (its pull then skips the flush, which would change nothing); also says whether
+/// every new weight is. The same bits as [`pull_then_distance`] either way.
+pub(crate) fn pull_then_distance_tracked(
+    w: &mut [f32],
+    x: &[f32],
+    s: f32,
+    y: &[f32],
+    clear: bool,
+) -> (f32, bool) {
+    assert!(w.len() == x.len() && w.len() == y.len());
+    match isa() {
+        // SAFETY: the features were detected at run time.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe {
+            if clear {
+                avx2::pull_unflushed(w, x, s);
+            } else {
+                avx2::pull_towards(w, x, s);
+            }
+            let (d, least) = x86::sqdist_min256(y, w);
+            (d, least >= CLEAR_FLOOR)
+        },
+        // The other versions always flush (and never report a unit clear).
+        _ => (pull_then_distance(w, x, s, y), false),
     }
 }
 
@@ -867,6 +971,100 @@ mod tests {
             pull_towards(&mut w, &b, 0.25);
             for i in 0..n {
                 assert!((w[i] - (a[i] + 0.25 * (b[i] - a[i]))).abs() < 1e-6);
+            }
+        }
+    }
+
+    /// A small deterministic generator for the tests below.
+    fn xorshift(state: &mut u64) -> u64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        *state
+    }
+
+    /// The claim behind [`CLEAR_FLOOR`]: from |w| ≥ 2⁻³⁹ a pull lands on 0 or at least
+    /// [`WEIGHT_FLOOR`], whatever x and s, so the flush changes nothing.
+    #[test]
+    fn a_pull_from_the_clear_floor_needs_no_flush() {
+        assert_eq!(CLEAR_FLOOR, 2f32.powi(-39));
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..2_000_000 {
+            let r = xorshift(&mut state);
+            // |w| from 2⁻³⁹ up, its mantissa random, either sign; near the floor often.
+            let exponent = -39 + (r % 48) as i32 * i32::from(!r.is_multiple_of(5));
+            let mantissa = 1.0 + (r >> 40) as f32 / (1u64 << 24) as f32;
+            let sign = if r & 1 == 0 { 1.0 } else { -1.0 };
+            let w = sign * mantissa * 2f32.powi(exponent);
+            let r2 = xorshift(&mut state);
+            let x = match r2 % 6 {
+                0 => 0.0,
+                1 => -w,
+                2 => w * (1.0 + ((r2 >> 8) % 64) as f32 * f32::EPSILON),
+                3 => w * ((r2 >> 8) % 1000) as f32 / 1000.0,
+                4 => f32::from_bits((r2 >> 16) as u32 & 0x7fff_ffff) * sign,
+                _ => ((r2 >> 8) % 2001) as f32 / 1000.0 - 1.0,
+            };
+            let r3 = xorshift(&mut state);
+            let s = match r3 % 5 {
+                0 => STEP_FLOOR as f32,
+                1 => 1.0 - ((r3 >> 8) % 64) as f32 * f32::EPSILON,
+                2 => 1.0,
+                3 => ((r3 >> 8) % 100_000) as f32 / 100_000.0,
+                _ => ((r3 >> 8) % 100_000) as f32 / 1e3 - 50.0,
+            };
+            if !x.is_finite() || s == 0.0 {
+                continue;
+            }
+            let v = w + s * (x - w);
+            assert_eq!(
+                pulled(w, x, s).to_bits(),
+                v.to_bits(),
+                "w {w:e} x {x:e} s {s:e}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_tracked_pass_gives_the_same_bits_and_tells_clear_units() {
+        let mut state = 7u64;
+        for n in (0usize..=136).chain([300, 784]) {
+            for case in 0..4 {
+                // Weights around the clear floor in case 0, well above it otherwise.
+                let w0: Vec<f32> = (0..n)
+                    .map(|i| {
+                        let r = xorshift(&mut state);
+                        let u = (r >> 40) as f32 / (1u64 << 24) as f32;
+                        if case == 0 && i % 7 == 3 {
+                            CLEAR_FLOOR * (0.5 + 2.0 * u)
+                        } else {
+                            0.01 + u
+                        }
+                    })
+                    .collect();
+                let x = if case == 1 {
+                    vec![0.0; n]
+                } else {
+                    wave(n, 0.3 + case as f32)
+                };
+                let y = wave(n, 1.1);
+                let s = [0.5f32, 0.99, 1e-3, 0.25][case];
+                let clear = w0.iter().all(|v| *v >= CLEAR_FLOOR);
+                let mut want = w0.clone();
+                let want_d = pull_then_distance(&mut want, &x, s, &y);
+                let want_clear = want.iter().all(|v| *v >= CLEAR_FLOOR);
+                for isa in available_isas() {
+                    let mut w = w0.clone();
+                    let (d, now) =
+                        with_isa(isa, || pull_then_distance_tracked(&mut w, &x, s, &y, clear));
+                    assert_eq!(w, want, "{isa:?} {n} {case}");
+                    assert_eq!(d.to_bits(), want_d.to_bits(), "{isa:?} {n} {case}");
+                    // Never clear when it is not; clear where the AVX2 version tracks it.
+                    assert!(!now || want_clear, "{isa:?} {n} {case}");
+                    if isa == Isa::Avx2 {
+                        assert_eq!(now, want_clear, "{n} {case}");
+                    }
+                }
             }
         }
     }

@@ -13,6 +13,8 @@
 //! * up to [`kernels::SMALL_DIM`] — the units of each span are pulled in one loop that
 //!   runs across units, then the search scores blocks of units the same way;
 //! * from [`FUSED_MIN_DIM`] — each unit is pulled and scored in one pass over its weights;
+//!   a unit whose weights were all at least [`kernels::CLEAR_FLOOR`] after its last pull is
+//!   pulled without the flush, which could not change any of them;
 //! * in between — each pulled unit, then the search.
 //!
 //! Other distances and missing values take the general path: pull, then search.
@@ -84,6 +86,8 @@ pub(super) fn present(
         return (lr, sigma);
     };
     let mut winner = best_unit(data.row(first), som.codebook_ref(), metric, missing[first]).0;
+    // Per unit: every weight is at least CLEAR_FLOOR (its next pull needs no flush).
+    let mut clear = vec![false; som.units()];
     for (step, &i) in order.iter().enumerate() {
         let (t, total) = time(step);
         lr = config.learning_rate.value(t, total);
@@ -95,7 +99,7 @@ pub(super) fn present(
             steps: &steps,
         };
         let next = order.get(step + 1).map(|&j| (data.row(j), missing[j]));
-        if let Some(found) = update_and_search(som, &update, next, metric) {
+        if let Some(found) = update_and_search(som, &update, next, metric, &mut clear) {
             winner = found;
         }
         steps.clear();
@@ -114,11 +118,14 @@ struct Update<'a> {
 }
 
 /// Applies the pull and finds the winner of the next sample `(y, y_missing)`, if any.
+/// `clear` says per unit whether every weight is at least [`kernels::CLEAR_FLOOR`]; the
+/// fused euclidean pass keeps it up to date, the other paths reset it.
 fn update_and_search(
     som: &mut Som,
     u: &Update,
     next: Option<(&[f32], bool)>,
     metric: VectorDistance,
+    clear: &mut [bool],
 ) -> Option<usize> {
     let dim = som.dim();
     let plain = metric == VectorDistance::Euclidean && !u.missing;
@@ -127,11 +134,12 @@ fn update_and_search(
             pull_spans_across_units(som, u);
             Some(best_unit(y, som.codebook_ref(), metric, false).0)
         }
-        Some((y, false)) if plain && dim >= FUSED_MIN_DIM => Some(fused_pass(som, u, y)),
+        Some((y, false)) if plain && dim >= FUSED_MIN_DIM => Some(fused_pass(som, u, y, clear)),
         Some((y, y_missing)) if dim >= FUSED_MIN_DIM => {
-            Some(fused_pass_general(som, u, y, y_missing, metric))
+            Some(fused_pass_general(som, u, y, y_missing, metric, clear))
         }
         _ => {
+            clear.fill(false);
             if plain && dim <= kernels::SMALL_DIM {
                 pull_spans_across_units(som, u);
             } else {
@@ -184,14 +192,16 @@ fn pull(w: &mut [f32], u: &Update, s: f32) {
 }
 
 /// Euclidean, no missing values: each unit pulled and scored against `y` in one pass.
-fn fused_pass(som: &mut Som, u: &Update, y: &[f32]) -> usize {
+fn fused_pass(som: &mut Som, u: &Update, y: &[f32], clear: &mut [bool]) -> usize {
     let steps = &u.steps.steps;
-    in_chunks(som, &|first, chunk, dim| {
+    in_chunks(som, clear, &|first, chunk, clear, dim| {
         let mut best = (first, f32::INFINITY);
-        for (k, w) in chunk.chunks_exact_mut(dim).enumerate() {
+        for (k, (w, c)) in chunk.chunks_exact_mut(dim).zip(clear).enumerate() {
             let s = steps[first + k];
             let score = if s != 0.0 {
-                kernels::pull_then_distance(w, u.x, s, y)
+                let (score, now) = kernels::pull_then_distance_tracked(w, u.x, s, y, *c);
+                *c = now;
+                score
             } else {
                 kernels::squared_distance(y, w)
             };
@@ -210,8 +220,10 @@ fn fused_pass_general(
     y: &[f32],
     y_missing: bool,
     metric: VectorDistance,
+    clear: &mut [bool],
 ) -> usize {
-    in_chunks(som, &|first, chunk, dim| {
+    in_chunks(som, clear, &|first, chunk, clear, dim| {
+        clear.fill(false);
         let mut best = (first, f32::INFINITY);
         for (k, w) in chunk.chunks_exact_mut(dim).enumerate() {
             pull(w, u, u.steps.steps[first + k]);
@@ -228,25 +240,27 @@ fn fused_pass_general(
     })
 }
 
-/// Scores a chunk of units: (first unit, their weights, dim) → the best (unit, score).
-type ChunkScan<'a> = dyn Fn(usize, &mut [f32], usize) -> (usize, f32) + Sync + 'a;
+/// Scores a chunk of units: (first unit, their weights, their `clear` flags, dim) → the
+/// best (unit, score).
+type ChunkScan<'a> = dyn Fn(usize, &mut [f32], &mut [bool], usize) -> (usize, f32) + Sync + 'a;
 
-/// Runs `scan(first unit, units, dim)` over the codebook, in one chunk per thread when
-/// the work is large, and returns the best unit found (the lowest score, then the lowest
-/// index: the same answer whatever the chunking).
-fn in_chunks(som: &mut Som, scan: &ChunkScan) -> usize {
+/// Runs `scan(first unit, units, flags, dim)` over the codebook, in one chunk per thread
+/// when the work is large, and returns the best unit found (the lowest score, then the
+/// lowest index: the same answer whatever the chunking).
+fn in_chunks(som: &mut Som, clear: &mut [bool], scan: &ChunkScan) -> usize {
     let dim = som.dim();
     let units = som.units();
     let codebook = som.codebook_mut();
     if units * dim < PARALLEL_UPDATE_WORK {
-        return scan(0, codebook, dim).0;
+        return scan(0, codebook, clear, dim).0;
     }
     let threads = rayon::current_num_threads().max(1);
     let chunk_units = units.div_ceil(threads).max(64);
     codebook
         .par_chunks_mut(chunk_units * dim)
+        .zip(clear.par_chunks_mut(chunk_units))
         .enumerate()
-        .map(|(c, chunk)| scan(c * chunk_units, chunk, dim))
+        .map(|(c, (chunk, flags))| scan(c * chunk_units, chunk, flags, dim))
         .reduce(|| (usize::MAX, f32::INFINITY), better)
         .0
 }

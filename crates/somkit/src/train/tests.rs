@@ -268,6 +268,46 @@ fn training_on_exact_zeros_leaves_no_subnormal_weight_with_any_kernel() {
     }
 }
 
+/// Positive data whose first component is tiny in every sample: the units' weights for it
+/// decay through [`crate::kernels::CLEAR_FLOOR`], so units switch between the pull without
+/// the flush and the one with it; every kernel gives the same bits.
+#[test]
+fn units_crossing_the_clear_floor_train_alike_with_every_kernel() {
+    let dim = 70;
+    let mut x = random_values(120 * dim, 6);
+    for (i, v) in x.iter_mut().enumerate() {
+        *v = if i % dim == 0 { 1e-13 } else { 0.05 + *v };
+    }
+    let data = Samples::new(&x, dim).unwrap();
+    let grid = Grid::rectangular(5, 6).unwrap();
+    let weights: Vec<f32> = random_values(grid.len() * dim, 7)
+        .iter()
+        .map(|v| 0.05 + v)
+        .collect();
+    let start = Som::new(grid, dim, weights).unwrap();
+    let trainer = TrainConfig::online(30)
+        .learning_rate(Schedule::inverse(0.9, 600.0))
+        .radius(Schedule::linear(2.0, 0.5))
+        .seed(5)
+        .check(&grid)
+        .unwrap();
+    let mut maps = Vec::new();
+    for isa in crate::kernels::available_isas() {
+        let mut som = start.clone();
+        crate::kernels::with_isa(isa, || trainer.train(&mut som, &data, &mut ())).unwrap();
+        maps.push(som);
+    }
+    let first: Vec<f32> = maps[0].codebook().iter().step_by(dim).copied().collect();
+    // The first component went below the clear floor and, for some units, to 0.
+    assert!(
+        first.iter().any(|w| *w < crate::kernels::CLEAR_FLOOR),
+        "{first:?}"
+    );
+    for m in &maps[1..] {
+        assert_eq!(m.codebook(), maps[0].codebook());
+    }
+}
+
 #[test]
 fn a_given_subnormal_codebook_is_flushed_by_training() {
     let grid = Grid::rectangular(3, 3).unwrap();
