@@ -125,3 +125,42 @@ fn forage_rejects_a_bad_scenario_with_one_clear_line() {
     let line = run_error(somkit().args(["forage", "--experiment", "4.1", "--runs", "0"]));
     assert!(line.contains("--runs"), "{line}");
 }
+
+#[test]
+fn forage_presets_choose_the_reading_and_exclude_each_other() {
+    let run = |preset: &str| {
+        run_json(
+            somkit()
+                .args([
+                    "forage",
+                    "--experiment",
+                    "4.3",
+                    "--method",
+                    "fcga",
+                    "--runs",
+                    "3",
+                ])
+                .arg(preset)
+                .arg("--out")
+                .arg(tempfile::tempdir().unwrap().path()),
+        )["experiments"][0]["rows"][0]["records"]
+            .clone()
+    };
+    let (repaired, calibrated, tuned) = (run("--repaired"), run("--calibrated"), run("--tuned"));
+    assert_ne!(repaired, tuned, "the tuned reading changes FCGA's runs");
+    assert_ne!(calibrated, tuned);
+    for pair in [
+        ["--repaired", "--tuned"],
+        ["--calibrated", "--tuned"],
+        ["--repaired", "--calibrated"],
+    ] {
+        let out = somkit()
+            .args(["forage", "--experiment", "4.1", "--runs", "1"])
+            .args(pair)
+            .output()
+            .unwrap();
+        assert!(!out.status.success(), "{pair:?} accepted");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("cannot be used with"), "{err}");
+    }
+}

@@ -44,10 +44,20 @@ pub struct ForageArgs {
     pub runs: usize,
     /// The three repairs of the crate README (reach radius 1, F1, F3) instead of the
     /// specification's faithful defaults.
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = ["calibrated", "tuned"])]
     pub repaired: bool,
+    /// The repairs and F4 read on the team (the centre pull only while the robots stand in
+    /// one district): the reading that reaches every target in an open world.
+    #[arg(long, conflicts_with = "tuned")]
+    pub calibrated: bool,
+    /// The repairs, a field floor of 2 in FCGA's fuzzy product (so that its dispersal terms
+    /// rank moves where nothing is sensed) and, for both GAs, the magnitude premature test
+    /// and the best chromosome of the step: the reading closest to the paper's tables,
+    /// chosen on seeds apart from the reported ones (crate README).
+    #[arg(long)]
+    pub tuned: bool,
     /// A target counts as found within this distance of a robot (R1; default 0, or 1 with
-    /// --repaired).
+    /// --repaired, --calibrated or --tuned).
     #[arg(allow_negative_numbers = true, long, value_name = "D")]
     pub reach_radius: Option<f64>,
     /// Random search: the best of K joint moves per step (R13; default 3).
@@ -185,7 +195,11 @@ fn experiments(names: &[String]) -> Result<Vec<Experiment>> {
 }
 
 fn config(args: &ForageArgs) -> Result<MethodConfig> {
-    let mut c = if args.repaired {
+    let mut c = if args.tuned {
+        MethodConfig::tuned()
+    } else if args.calibrated {
+        MethodConfig::calibrated()
+    } else if args.repaired {
         MethodConfig::repaired()
     } else {
         MethodConfig::default()

@@ -295,7 +295,7 @@ pub fn animate(
 }
 
 /// The foraging part of `somkit reproduce`: Tables 2–4 and the sensitivity runs, with the
-/// faithful defaults and with the repairs.
+/// faithful defaults, with the repairs and with the tuned reading.
 #[derive(Debug, Clone, Serialize)]
 pub struct ForageReproduction {
     /// Repetitions per experiment.
@@ -304,10 +304,14 @@ pub struct ForageReproduction {
     pub tables: Vec<ExperimentResult>,
     /// The same with [`MethodConfig::repaired`].
     pub tables_repaired: Vec<ExperimentResult>,
+    /// The same with [`MethodConfig::tuned`].
+    pub tables_tuned: Vec<ExperimentResult>,
     /// FCGA on the R_t and w1/w2 runs, defaults.
     pub sensitivity: Vec<ExperimentResult>,
     /// The same, repaired.
     pub sensitivity_repaired: Vec<ExperimentResult>,
+    /// The same, tuned.
+    pub sensitivity_tuned: Vec<ExperimentResult>,
 }
 
 /// Runs the foraging part with `runs` repetitions per experiment.
@@ -323,40 +327,22 @@ pub fn reproduction(runs: usize, seed: u64, progress: &Progress) -> Result<Forag
         Method::SomOracle,
         Method::SomSensed,
     ];
-    let (faithful, repaired) = (MethodConfig::default(), MethodConfig::repaired());
+    let run_set = |c: &MethodConfig| -> Result<(Vec<ExperimentResult>, Vec<ExperimentResult>)> {
+        Ok((
+            tables(&Experiment::TABLED, &methods, runs, seed, c, progress)?,
+            tables(&sensitivity, &[Method::Fcga], runs, seed, c, progress)?,
+        ))
+    };
+    let (tables_faithful, sensitivity_faithful) = run_set(&MethodConfig::default())?;
+    let (tables_repaired, sensitivity_repaired) = run_set(&MethodConfig::repaired())?;
+    let (tables_tuned, sensitivity_tuned) = run_set(&MethodConfig::tuned())?;
     Ok(ForageReproduction {
         runs,
-        tables: tables(
-            &Experiment::TABLED,
-            &methods,
-            runs,
-            seed,
-            &faithful,
-            progress,
-        )?,
-        tables_repaired: tables(
-            &Experiment::TABLED,
-            &methods,
-            runs,
-            seed,
-            &repaired,
-            progress,
-        )?,
-        sensitivity: tables(
-            &sensitivity,
-            &[Method::Fcga],
-            runs,
-            seed,
-            &faithful,
-            progress,
-        )?,
-        sensitivity_repaired: tables(
-            &sensitivity,
-            &[Method::Fcga],
-            runs,
-            seed,
-            &repaired,
-            progress,
-        )?,
+        tables: tables_faithful,
+        tables_repaired,
+        tables_tuned,
+        sensitivity: sensitivity_faithful,
+        sensitivity_repaired,
+        sensitivity_tuned,
     })
 }

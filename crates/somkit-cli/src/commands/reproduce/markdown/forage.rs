@@ -23,12 +23,19 @@ pub(super) fn section(md: &mut Markdown, f: &ForageReproduction) {
          paper, max, min, mean and SD are over the successful runs and the failed runs (a \
          target still unfound at the cap) are counted apart; the censored columns count them \
          too. *Faithful* is the specification's reading of every open point; *repaired* adds \
-         reach radius 1, circular u2 (F1) and one-sided u1 (F3). The crate README explains \
+         reach radius 1, circular u2 (F1) and one-sided u1 (F3); *tuned* adds a field floor \
+         of 2 in FCGA's fuzzy product (its dispersal terms then rank moves where nothing is \
+         sensed) and, for both GAs, the magnitude premature test and the best chromosome of \
+         the step, chosen on seeds apart from the reported one. The crate README explains \
          why the faithful reading fails: the plateau of eq. 1, the codes' difference in u2, \
          the sharp self-adapted u1 and the centre pull of eq. 17.",
         f.runs
     ));
-    for (label, results) in [("faithful", &f.tables), ("repaired", &f.tables_repaired)] {
+    for (label, results) in [
+        ("faithful", &f.tables),
+        ("repaired", &f.tables_repaired),
+        ("tuned", &f.tables_tuned),
+    ] {
         for r in results {
             experiment(md, r, label);
         }
@@ -72,6 +79,7 @@ fn sensitivity(md: &mut Markdown, f: &ForageReproduction) {
         "paper (10 runs)",
         "ours, faithful",
         "ours, repaired",
+        "ours, tuned",
     ]);
     let find = |list: &[ExperimentResult], e: &Experiment| {
         list.iter().find(|r| r.experiment == e.name()).cloned()
@@ -83,6 +91,7 @@ fn sensitivity(md: &mut Markdown, f: &ForageReproduction) {
             format!("{} / {failed}", num(mean, 1)),
             mean_failed(find(&f.sensitivity, &e).as_ref()),
             mean_failed(find(&f.sensitivity_repaired, &e).as_ref()),
+            mean_failed(find(&f.sensitivity_tuned, &e).as_ref()),
         ]);
     }
     for (w1, w2, mean) in WEIGHT_MEANS {
@@ -92,6 +101,7 @@ fn sensitivity(md: &mut Markdown, f: &ForageReproduction) {
             format!("≈ {} / 0", num(mean, 1)),
             mean_failed(find(&f.sensitivity, &e).as_ref()),
             mean_failed(find(&f.sensitivity_repaired, &e).as_ref()),
+            mean_failed(find(&f.sensitivity_tuned, &e).as_ref()),
         ]);
     }
     md.table(&t);
