@@ -65,7 +65,11 @@ impl StepWeights {
         let reach = reach(neighbourhood, alpha, sigma).min(grid.diameter());
         let separable = matches!(kernel, Kernel::Gaussian | Kernel::MexicanHat);
         let (rc, cc) = grid.coords(winner);
-        self.columns(grid, rc, cc, sigma, separable);
+        // The same slack as `Grid::for_each_within`: the exact edge is the kernel's.
+        let r2 = reach * reach * (1.0 + 1e-12) + 1e-12;
+        // A chord's doubled column offsets are at most 2·√r2: factors beyond are not read.
+        let offsets = (2.0 * r2.sqrt()).floor() as usize + 1;
+        self.columns(grid, (rc, cc), sigma, separable, offsets);
         let row_reach = (reach / grid.row_height_sq().sqrt())
             .floor()
             .min(grid.rows() as f64);
@@ -90,8 +94,6 @@ impl StepWeights {
                 r * r
             }),
         };
-        // The same slack as `Grid::for_each_within`: the exact edge is the kernel's.
-        let r2 = reach * reach * (1.0 + 1e-12) + 1e-12;
         let rows = Window::new(rc, row_reach as usize, grid.rows(), grid.is_toroidal());
         for r in rows.iter() {
             let dr = grid.row_offset(rc, r);
@@ -102,12 +104,28 @@ impl StepWeights {
             let class = usize::from(grid.column_shift_twice(rc, r) != 0);
             let half_chord = (r2 - row_sq).sqrt();
             for (c0, c1) in chord(grid, cc, grid.column_shift_twice(rc, r), half_chord) {
+                let col_sq = &self.col_sq[class];
+                // Without wrapping a run's offsets fall towards its middle: trimming the
+                // ends beyond the cut-off leaves only units inside it.
+                let (mut c0, mut c1, inside) = (c0, c1, !grid.is_toroidal());
+                if let (Some(cut2), true) = (shape.cut2, inside) {
+                    while c0 < c1 && row_sq + col_sq[c0] > cut2 {
+                        c0 += 1;
+                    }
+                    while c0 < c1 && row_sq + col_sq[c1 - 1] > cut2 {
+                        c1 -= 1;
+                    }
+                    if c0 == c1 {
+                        continue;
+                    }
+                }
                 let first = r * grid.cols();
                 let row = Row {
                     row_sq,
                     factor: self.row_factor[dr.min(grid.rows())],
                     col_factor: &self.col_factor[class][c0..c1],
-                    col_sq: &self.col_sq[class][c0..c1],
+                    col_sq: &col_sq[c0..c1],
+                    inside,
                 };
                 row.steps(&shape, &mut self.steps[first + c0..first + c1]);
                 self.spans.push((first + c0, first + c1));
@@ -122,8 +140,16 @@ impl StepWeights {
         }
     }
 
-    /// The per-column offsets (and gaussian factors) from column `cc` of row `rc`.
-    fn columns(&mut self, grid: &Grid, rc: usize, cc: usize, sigma: f64, separable: bool) {
+    /// The per-column offsets (and gaussian factors, for doubled offsets below `offsets`)
+    /// from column `cc` of row `rc`.
+    fn columns(
+        &mut self,
+        grid: &Grid,
+        (rc, cc): (usize, usize),
+        sigma: f64,
+        separable: bool,
+        offsets: usize,
+    ) {
         let classes = if grid.topology() == Topology::Hexagonal && grid.rows() > 1 {
             2
         } else {
@@ -132,7 +158,8 @@ impl StepWeights {
         if separable {
             // Doubled offsets k: (k/2)²; only even ones occur on rectangular grids.
             let stride = if classes == 2 { 1 } else { 2 };
-            axis_factors_strided(1.0, 0.5, sigma, stride, &mut self.by_offset);
+            let n = offsets.min(self.by_offset.len());
+            axis_factors_strided(1.0, 0.5, sigma, stride, &mut self.by_offset[..n]);
         }
         for class in 0..classes {
             // A row of this class: the winner's own, or one next to it.
@@ -174,6 +201,8 @@ struct Row<'a> {
     factor: f32,
     col_factor: &'a [f32],
     col_sq: &'a [f64],
+    /// Every unit of the run is inside the cut-off (if any).
+    inside: bool,
 }
 
 impl Row<'_> {
@@ -191,7 +220,7 @@ impl Row<'_> {
         let columns = self.col_factor.iter().zip(self.col_sq);
         match shape.kernel {
             // Both factors are 0 or at least 2⁻⁶³: the product is 0 or normal.
-            Kernel::Gaussian if shape.cut2.is_none() => {
+            Kernel::Gaussian if shape.cut2.is_none() || self.inside => {
                 let (a, t, f) = (shape.alpha, shape.threshold32, self.factor);
                 for (o, g) in out.iter_mut().zip(self.col_factor) {
                     let h = f * g;
