@@ -389,8 +389,10 @@ impl<'a> Iterated<'a> {
             if r == usize::MAX || self.ruined[r] {
                 continue;
             }
+            // A ruin may take a route below its minimum size (never to empty): the
+            // recreate fills the short routes first.
             let len = t.routes[r].len();
-            let spare = len.saturating_sub(t.min_size);
+            let spare = len.saturating_sub(1);
             if spare == 0 {
                 continue;
             }
@@ -430,8 +432,18 @@ impl<'a> Iterated<'a> {
         }
         let removed = std::mem::take(&mut self.removed);
         let mut moved = Vec::with_capacity(3 * removed.len());
-        for &c in &removed {
-            let (r, at) = self.best_place(t, c);
+        // Cities the routes below the minimum size still need: once as many are left to
+        // insert, they go only there.
+        let mut deficit: usize = t
+            .routes
+            .iter()
+            .map(|r| t.min_size.saturating_sub(r.len()))
+            .sum();
+        for (i, &c) in removed.iter().enumerate() {
+            let (r, at) = self.best_place(t, c, removed.len() - i == deficit);
+            if t.routes[r].len() < t.min_size {
+                deficit -= 1;
+            }
             t.routes[r].insert(at, c);
             t.refresh(r);
             moved.push(c);
@@ -445,12 +457,14 @@ impl<'a> Iterated<'a> {
         moved
     }
 
-    /// The route and index where inserting `c` gives the best objective (with blinks).
-    fn best_place(&mut self, t: &Tours, c: usize) -> (usize, usize) {
+    /// The route and index where inserting `c` gives the best objective (with blinks);
+    /// with `short_only`, among the routes below the minimum size.
+    fn best_place(&mut self, t: &Tours, c: usize, short_only: bool) -> (usize, usize) {
         let obj = self.params.objective;
         let mut best: Option<((f64, f64), usize, usize)> = None;
         for r in 0..t.routes.len() {
-            if t.routes[r].len() >= t.max_size {
+            let len = t.routes[r].len();
+            if len >= t.max_size || (short_only && len >= t.min_size) {
                 continue;
             }
             let mut low = self.cheapest(t, r, c, true);
