@@ -3,7 +3,8 @@
 //!
 //! ```text
 //! cargo run --release -p somkit-assign --example tune_tour -- [--rho R] [--epochs E]
-//!     [--mu0 A] [--mu1 B] [--g0 G] [--g1 H] [--petals true|false] [--sizes 100,200,500]
+//!     [--mu0 A] [--mu1 B] [--g0 G] [--g1 H] [--petals true|false] [--balance B] [--runs R]
+//!     [--sizes 100,200,500]
 //!     [--seeds 3]
 //! ```
 //! For each instance: the SOM's tour as one route against the baseline's construction and
@@ -57,6 +58,8 @@ fn main() {
             "--g0" => p.g0 = v.parse().expect("--g0 G"),
             "--g1" => p.g1 = v.parse().expect("--g1 H"),
             "--petals" => p.petals = v.parse().expect("--petals true|false"),
+            "--balance" => p.balance = v.parse().expect("--balance B"),
+            "--runs" => p.runs = v.parse().expect("--runs R"),
             "--sizes" => sizes = v.split(',').map(|s| s.parse().expect("a size")).collect(),
             "--seeds" => seeds = v.parse().expect("--seeds S"),
             other => panic!("unknown argument {other}"),

@@ -526,10 +526,45 @@ fn bad_tour_parameters_are_refused() {
             g1: f64::NAN,
             ..base.clone()
         },
+        som::TourParams {
+            balance: -1.0,
+            ..base.clone()
+        },
+        som::TourParams {
+            runs: 0,
+            ..base.clone()
+        },
     ] {
         assert!(matches!(
             som::tour(&inst, Objective::MinMax, &bad),
             Err(MtspError::InvalidParameter { .. })
         ));
+    }
+}
+
+/// Several runs keep the best split of their seeds: never worse than the first run alone,
+/// and the petals' balance keeps the routes valid.
+#[test]
+fn elastic_tour_runs_keep_the_best() {
+    let mut r = ChaCha8Rng::seed_from_u64(17);
+    for case in 0..6 {
+        let n = r.random_range(10..50);
+        let m = r.random_range(2..=5);
+        let inst = random_instance(&mut r, n, m, case % 2 == 0);
+        let one = som::TourParams {
+            petals: true,
+            balance: 1.0,
+            seed: case,
+            ..som::TourParams::default()
+        };
+        let many = som::TourParams {
+            runs: 3,
+            ..one.clone()
+        };
+        let a = som::tour(&inst, Objective::MinMax, &one).unwrap();
+        let b = som::tour(&inst, Objective::MinMax, &many).unwrap();
+        assert_eq!(inst.check(&a.routes).unwrap(), a.evaluation);
+        assert_eq!(inst.check(&b.routes).unwrap(), b.evaluation);
+        assert!(b.evaluation.max <= a.evaluation.max, "case {case}");
     }
 }

@@ -9,6 +9,15 @@ use super::som::{self, RingParams, TourParams};
 use crate::routing::Objective;
 use crate::som::KmNeuronParams;
 
+/// The elastic tour's petal balance for min-max in the methods (chosen with
+/// `examples/tune_tour.rs` on generated instances: 1.034 of the descent's longest route
+/// against 1.039 without, 1.041 at 2).
+pub const TOUR_BALANCE: f64 = 1.0;
+
+/// The elastic tour's runs in the methods (best of four: 1.014 of the descent's longest
+/// route on the generated instances, against 1.034 for one run).
+pub const TOUR_RUNS: usize = 4;
+
 /// A routing method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Method {
@@ -26,7 +35,8 @@ pub enum Method {
     /// The elastic-ring SOM followed by the local search.
     RingSomLs,
     /// The elastic tour: one SOM ring through every city (pinned to the depot at m
-    /// neurons for min-max), cut into m routes by the exact split for the objective.
+    /// neurons for min-max, the petals balanced), cut into m routes by the exact split for
+    /// the objective; the best of [`TOUR_RUNS`] seeds.
     TourSom,
     /// The elastic tour followed by the local search.
     TourSomLs,
@@ -168,10 +178,14 @@ pub fn run(inst: &MtspInstance, method: Method, params: &RunParams) -> Result<Ru
             (out.routes, 0, out.repaired)
         }
         Method::TourSom | Method::TourSomLs => {
-            // The flower of m petals for min-max; one free ring for min-sum.
+            // The flower of m petals, balanced, for min-max; one free ring for min-sum.
+            // The best of four runs (seeds seed..seed + 3), their time counted.
+            let minmax = obj == Objective::MinMax;
             let tour_params = TourParams {
                 seed: params.seed,
-                petals: obj == Objective::MinMax,
+                petals: minmax,
+                balance: if minmax { TOUR_BALANCE } else { 0.0 },
+                runs: TOUR_RUNS,
                 ..TourParams::default()
             };
             let out = som::tour(inst, obj, &tour_params)?;

@@ -52,6 +52,15 @@ pub struct TourParams {
     /// petals that each start as a small circle through the depot (default false: one free
     /// ring that starts round the nodes' centroid).
     pub petals: bool,
+    /// Weight β of the petals' balance (with [`TourParams::petals`]; default 0: none).
+    /// Each epoch, every petal's length L_p along its neurons is compared with their mean
+    /// L̄, and a city's distance to a neuron of petal p counts (1 + β·(L_p − L̄)/L̄) times
+    /// (at least 0.1 times) in the choice of the winner, as in the rings' competition of
+    /// Somhom, Modares & Enkawa (1999): long petals give cities away, short ones take them.
+    pub balance: f64,
+    /// Independent runs, with seeds `seed`, `seed + 1`, …; the best split is kept
+    /// (default 1).
+    pub runs: usize,
     /// Seed of the presentation order.
     pub seed: u64,
 }
@@ -66,6 +75,8 @@ impl Default for TourParams {
             g0: 0.1,
             g1: 0.5,
             petals: false,
+            balance: 0.0,
+            runs: 1,
             seed: 0,
         }
     }
@@ -103,6 +114,12 @@ impl TourParams {
         if !(self.g1 > 0.0 && self.g1.is_finite()) {
             return bad("g1", self.g1, "must be positive");
         }
+        if !(self.balance >= 0.0 && self.balance.is_finite()) {
+            return bad("balance", self.balance, "must be finite and not negative");
+        }
+        if self.runs == 0 {
+            return bad("runs", 0.0, "at least one run is needed");
+        }
         Ok(())
     }
 }
@@ -120,14 +137,30 @@ impl TourParams {
 /// # Ok::<(), somkit_assign::routing::mtsp::MtspError>(())
 /// ```
 pub fn tour(inst: &MtspInstance, objective: Objective, params: &TourParams) -> Result<SomRoutes> {
-    let order = tour_order(inst, params)?;
-    let routes = split_cycle(inst, objective, &order);
-    let evaluation = Evaluation::new(routes.iter().map(|r| inst.route_length(r)).collect());
+    params.check()?;
+    let mut best: Option<(Vec<Vec<usize>>, Evaluation)> = None;
+    for run in 0..params.runs as u64 {
+        let one = TourParams {
+            seed: params.seed.wrapping_add(run),
+            ..params.clone()
+        };
+        let order = tour_order(inst, &one)?;
+        let routes = split_cycle(inst, objective, &order);
+        let evaluation = Evaluation::new(routes.iter().map(|r| inst.route_length(r)).collect());
+        let key = |e: &Evaluation| match objective {
+            Objective::MinMax => (e.max, e.total),
+            Objective::TotalLength => (e.total, e.max),
+        };
+        if best.as_ref().is_none_or(|(_, b)| key(&evaluation) < key(b)) {
+            best = Some((routes, evaluation));
+        }
+    }
+    let (routes, evaluation) = best.expect("at least one run");
     Ok(SomRoutes {
         routes,
         evaluation,
         repaired: 0,
-        epochs: params.epochs,
+        epochs: params.epochs * params.runs,
     })
 }
 
@@ -158,9 +191,10 @@ pub fn tour_order(inst: &MtspInstance, params: &TourParams) -> Result<Vec<usize>
         let g = g_start * (params.g1 / g_start).powf(f);
         let mu = params.mu0 * (params.mu1 / params.mu0).powf(f);
         order.shuffle(&mut rng);
+        net.balance(params.balance);
         for &c in &order {
             let x = net.nodes[c];
-            let j = net.winner(x);
+            let j = net.biased_winner(x);
             net.pull(j, x, mu, g);
         }
     }
@@ -182,6 +216,10 @@ struct Ring {
     w: Vec<Point>,
     /// Neurons held at the depot.
     pinned: Vec<bool>,
+    /// The petal of every neuron (all 0 in a free ring).
+    petal_of: Vec<usize>,
+    /// Every petal's factor on the squared distance in the choice of the winner.
+    bias: Vec<f64>,
 }
 
 impl Ring {
@@ -215,7 +253,55 @@ impl Ring {
         } else {
             petal_start(nodes[0], size, pins, &mut pinned)
         };
-        Ring { nodes, w, pinned }
+        let petals = pins.max(1);
+        let mut petal_of = vec![0; size];
+        let mut p = 0;
+        for (j, slot) in petal_of.iter_mut().enumerate() {
+            if pins > 0 && j > 0 && pinned[j] {
+                p += 1;
+            }
+            *slot = p;
+        }
+        Ring {
+            nodes,
+            w,
+            pinned,
+            petal_of,
+            bias: vec![1.0; petals],
+        }
+    }
+
+    /// Sets every petal's bias from the petals' lengths with weight `beta` (0: none).
+    fn balance(&mut self, beta: f64) {
+        if beta == 0.0 || self.bias.len() < 2 {
+            return;
+        }
+        let n = self.w.len();
+        let mut len = vec![0.0; self.bias.len()];
+        for j in 0..n {
+            len[self.petal_of[j]] += self.w[j].distance(self.w[(j + 1) % n]);
+        }
+        let mean = len.iter().sum::<f64>() / len.len() as f64;
+        if mean <= 0.0 {
+            return;
+        }
+        for (b, l) in self.bias.iter_mut().zip(&len) {
+            let f = (1.0 + beta * (l - mean) / mean).max(0.1);
+            *b = f * f;
+        }
+    }
+
+    /// The neuron nearest x with every petal's bias on the squared distance (ties: the
+    /// lowest index).
+    fn biased_winner(&self, x: Point) -> usize {
+        let mut best = (f64::INFINITY, 0);
+        for (j, y) in self.w.iter().enumerate() {
+            let d = y.distance_squared(x) * self.bias[self.petal_of[j]];
+            if d < best.0 {
+                best = (d, j);
+            }
+        }
+        best.1
     }
 
     /// The nearest neuron to x (ties: the lowest index).
