@@ -4,9 +4,11 @@
 //! Each iteration copies the current solution, **ruins** it by removing strings of
 //! consecutive cities from the routes nearest a random seed city (the string removal of
 //! Christiaens & Vanden Berghe's SISR, 2020; for min-max the seed is drawn from the longest
-//! route half of the time), **recreates** it by inserting the removed cities one by one
-//! (in random order, or farthest from the depot first, or nearest first) at the place that
-//! is best for the objective, skipping each place with probability 1 % ("blinks"), and
+//! route half of the time; a route may be left below its minimum size, never empty),
+//! **recreates** it by inserting the removed cities one by one (in random order, or
+//! farthest from the depot first, or nearest first; once no more are left than the routes
+//! below their minimum size need, into those only) at the place that is best for the
+//! objective, skipping each place with probability 1 % ("blinks"), and
 //! runs the [local search](super::local_search) from the cities that moved. The candidate
 //! replaces the current solution under **late acceptance** (Burke & Bykov 2017): when its
 //! value is no worse than the current one's or than the current value of L iterations ago.
