@@ -14,6 +14,7 @@ mod errors_defects;
 mod forage;
 mod help;
 mod interrupt;
+mod io_errors;
 mod map;
 mod reproduce;
 mod roles;

@@ -268,11 +268,7 @@ fn csv_error(error: ::csv::Error) -> LoadErrorKind {
 }
 
 /// Reads the file once: header, label column, the rows in range (parsed if `parse`).
-fn scan<R: Read>(
-    reader: R,
-    options: &CsvOptions,
-    parse: bool,
-) -> std::result::Result<Scan, LoadErrorKind> {
+fn scan<R: Read>(reader: R, options: &CsvOptions, parse: bool) -> Result<Scan, LoadErrorKind> {
     let delimiter = options.delimiter;
     if matches!(delimiter, b'"' | b'\n' | b'\r') {
         return Err(LoadErrorKind::InvalidOption(format!(
@@ -444,7 +440,7 @@ struct Rows<'a> {
 
 impl Rows<'_> {
     /// Parses one record (already checked for its number of fields) found at `line`.
-    fn push(&mut self, record: &StringRecord, line: u64) -> std::result::Result<(), LoadErrorKind> {
+    fn push(&mut self, record: &StringRecord, line: u64) -> Result<(), LoadErrorKind> {
         let mut feature = 0;
         for (i, text) in record.iter().enumerate() {
             if Some(i) == self.label {

@@ -1,6 +1,6 @@
 //! The dataset type every loader returns: N samples of dimension D, row-major `f32`.
 
-use crate::error::DatasetError;
+use crate::error::{DatasetError, Result};
 
 /// N samples of dimension D, stored row-major as `f32`, with optional feature names and
 /// per-row labels.

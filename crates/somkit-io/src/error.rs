@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use thiserror::Error;
 
 /// The result type of the loaders.
-pub type Result<T> = std::result::Result<T, LoadError>;
+pub type Result<T, E = LoadError> = std::result::Result<T, E>;
 
 /// A failure to load a dataset, with the file it came from.
 ///

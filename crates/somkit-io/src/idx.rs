@@ -394,7 +394,7 @@ enum Source<'a> {
 
 impl<'a> Source<'a> {
     /// Looks at the first bytes of `reader`, from its current position.
-    fn open(reader: &'a mut dyn ReadSeek) -> std::result::Result<Self, LoadErrorKind> {
+    fn open(reader: &'a mut dyn ReadSeek) -> Result<Self, LoadErrorKind> {
         let io = LoadErrorKind::Io;
         let start = reader.stream_position().map_err(io)?;
         let end = reader.seek(SeekFrom::End(0)).map_err(io)?;
@@ -433,11 +433,7 @@ impl<'a> Source<'a> {
 
     /// Moves `offset` bytes past the header, by seeking or by skipping decompressed data.
     /// Returns how many bytes could be moved over, or the failure with that count.
-    fn advance(
-        &mut self,
-        header_len: u64,
-        offset: u64,
-    ) -> std::result::Result<u64, (u64, std::io::Error)> {
+    fn advance(&mut self, header_len: u64, offset: u64) -> Result<u64, (u64, std::io::Error)> {
         match self {
             Source::Plain { reader, start, .. } => {
                 reader
@@ -455,9 +451,9 @@ impl<'a> Source<'a> {
 fn read_rows<T>(
     reader: &mut dyn ReadSeek,
     rows: Option<&Range<usize>>,
-    check: impl FnOnce(&IdxHeader) -> std::result::Result<(), LoadErrorKind>,
-    read: impl FnOnce(&mut dyn Read, &IdxHeader, &Range<usize>) -> std::result::Result<T, ReadFailure>,
-) -> std::result::Result<(IdxHeader, Range<usize>, T), LoadErrorKind> {
+    check: impl FnOnce(&IdxHeader) -> Result<(), LoadErrorKind>,
+    read: impl FnOnce(&mut dyn Read, &IdxHeader, &Range<usize>) -> Result<T, ReadFailure>,
+) -> Result<(IdxHeader, Range<usize>, T), LoadErrorKind> {
     let mut source = Source::open(reader)?;
     let (available, compressed) = (source.available(), source.is_compressed());
     let header = parse_header(source.reader(), available, compressed)?;
@@ -516,7 +512,7 @@ fn parse_header(
     stream: &mut dyn Read,
     available: Option<u64>,
     compressed: bool,
-) -> std::result::Result<IdxHeader, LoadErrorKind> {
+) -> Result<IdxHeader, LoadErrorKind> {
     let read_error = |e| {
         if compressed {
             LoadErrorKind::Decompress(e)
@@ -614,7 +610,7 @@ fn stream_error(error: std::io::Error, compressed: bool, read: u64) -> LoadError
 }
 
 /// Checks that a header describes labels: 1-D integers.
-fn check_labels_header(header: &IdxHeader) -> std::result::Result<(), LoadErrorKind> {
+fn check_labels_header(header: &IdxHeader) -> Result<(), LoadErrorKind> {
     if !header.dtype.element().is_integer() || header.dims.len() != 1 {
         let dims: Vec<u64> = header.dims.iter().map(|&d| d as u64).collect();
         return Err(LoadErrorKind::IdxBadLabels {

@@ -2,7 +2,7 @@
 
 use std::ops::Range;
 
-use crate::error::LoadErrorKind;
+use crate::error::{LoadErrorKind, Result};
 
 /// Checks that `range` is ordered (start ≤ end).
 pub(crate) fn check_order(range: &Range<usize>) -> Result<(), LoadErrorKind> {

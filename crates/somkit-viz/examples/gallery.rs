@@ -209,9 +209,9 @@ fn main() -> Result<()> {
         .nth(1)
         .map(PathBuf::from)
         .unwrap_or_else(|| std::env::temp_dir().join("somkit-viz-gallery"));
-    std::fs::create_dir_all(&out).map_err(|source| VizError::Io {
+    std::fs::create_dir_all(&out).map_err(|error| VizError::Io {
         path: out.clone(),
-        source,
+        error,
     })?;
     let mut rng = Rand(0x9E37_79B9_7F4A_7C15);
 

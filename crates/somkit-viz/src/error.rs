@@ -53,14 +53,14 @@ pub enum VizError {
         /// What is wrong with it.
         reason: String,
     },
-    /// Reading or writing a file failed.
-    #[error("cannot write {path:?}: {source}")]
+    /// Reading or writing a file failed. The system's error is printed in the message and
+    /// kept as a value, not chained as a source.
+    #[error("cannot write {path:?}: {error}")]
     Io {
         /// The picture being written.
         path: PathBuf,
-        /// The underlying error.
-        #[source]
-        source: std::io::Error,
+        /// What the system said.
+        error: std::io::Error,
     },
     /// PNG encoding failed.
     #[error("cannot encode {path:?} as PNG: {message}")]

@@ -1,5 +1,10 @@
 //! The error type of the SOM library.
 
+use std::fmt;
+use std::io;
+use std::path::PathBuf;
+use std::sync::Arc;
+
 use thiserror::Error;
 
 /// Everything that can go wrong when building, training, using, saving or loading a map.
@@ -165,9 +170,15 @@ pub enum SomError {
     /// A map has no labelled unit, so it cannot classify.
     #[error("no unit of the map carries a label: train label votes before classifying")]
     NoLabels,
-    /// A model file could not be read or written.
-    #[error("model I/O error: {0}")]
-    Io(String),
+    /// A model file could not be read or written. The system's error is printed in the
+    /// message and kept as a value, not chained as a source.
+    #[error("model I/O error: {}: {error}", path.display())]
+    Io {
+        /// The model file.
+        path: PathBuf,
+        /// What the system said.
+        error: IoError,
+    },
     /// A model file is malformed.
     #[error("malformed model file: {0}")]
     MalformedModel(String),
@@ -215,6 +226,46 @@ pub fn human_bytes(bytes: u128) -> String {
         _ if value < 10.0 => format!("{value:.2} {}", UNITS[unit]),
         _ if value < 100.0 => format!("{value:.1} {}", UNITS[unit]),
         _ => format!("{value:.0} {}", UNITS[unit]),
+    }
+}
+
+/// An I/O error kept as a value inside [`SomError`], which stays `Clone` and `PartialEq`:
+/// shared, and equal to another when the kind and the message are.
+#[derive(Debug, Clone)]
+pub struct IoError(Arc<io::Error>);
+
+impl IoError {
+    /// The system's error.
+    pub fn get(&self) -> &io::Error {
+        &self.0
+    }
+}
+
+impl From<io::Error> for IoError {
+    fn from(e: io::Error) -> Self {
+        IoError(Arc::new(e))
+    }
+}
+
+impl PartialEq for IoError {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.kind() == other.0.kind() && self.0.to_string() == other.0.to_string()
+    }
+}
+
+impl fmt::Display for IoError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl SomError {
+    /// The I/O error of `path`.
+    pub(crate) fn io(path: &std::path::Path, error: io::Error) -> SomError {
+        SomError::Io {
+            path: path.to_path_buf(),
+            error: error.into(),
+        }
     }
 }
 

@@ -48,7 +48,7 @@ pub use bmu::Bmu;
 pub use cluster::{ClusterCount, Clustering, KMeansConfig, MapClusters, WardTree};
 pub use data::{MissingPolicy, Samples};
 pub use distance::VectorDistance;
-pub use error::{Result, SomError};
+pub use error::{IoError, Result, SomError};
 pub use grid::{Grid, Topology};
 pub use init::Init;
 pub use labels::LabelVotes;

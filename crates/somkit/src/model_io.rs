@@ -163,7 +163,7 @@ impl Som {
     /// Reads a map saved by [`Som::save`].
     pub fn load(path: impl AsRef<Path>) -> Result<Som> {
         let path = path.as_ref();
-        let bytes = fs::read(path).map_err(|e| SomError::Io(format!("{}: {e}", path.display())))?;
+        let bytes = fs::read(path).map_err(|e| SomError::io(path, e))?;
         Som::from_bytes(&bytes)
     }
 }
@@ -212,10 +212,10 @@ fn size_text(bytes: Option<u128>) -> String {
 
 /// Writes `bytes` to a temporary sibling of `path`, syncs it and renames it into place.
 fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
-    let io = |e: std::io::Error| SomError::Io(format!("{}: {e}", path.display()));
+    let io = |e: std::io::Error| SomError::io(path, e);
     let name = path
         .file_name()
-        .ok_or_else(|| SomError::Io(format!("{}: not a file path", path.display())))?;
+        .ok_or_else(|| io(std::io::Error::other("not a file path")))?;
     let mut tmp_name = std::ffi::OsString::from(".");
     tmp_name.push(name);
     tmp_name.push(format!(".tmp-{}", std::process::id()));
@@ -346,7 +346,7 @@ mod tests {
         assert_eq!(leftovers.len(), 1, "no temporary file left behind");
         assert!(matches!(
             Som::load(dir.join("missing.som")),
-            Err(SomError::Io(_))
+            Err(SomError::Io { .. })
         ));
         fs::remove_dir_all(&dir).unwrap();
     }

@@ -94,13 +94,14 @@ impl std::fmt::Display for Defect {
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum MtspError {
-    /// A file could not be read.
-    #[error("cannot read {}: {source}", path.display())]
+    /// A file could not be read. The system's error is printed in the message and kept as
+    /// a value, not chained as a source.
+    #[error("cannot read {}: {error}", path.display())]
     Io {
         /// The file.
         path: PathBuf,
         /// What the system said.
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// The text could not be read in its format.
     #[error("cannot parse the {format} file at line {line}: {message}")]

@@ -345,8 +345,8 @@ impl Evaluation {
 
 /// Reads a whole text file, naming it in the error.
 pub(crate) fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|source| MtspError::Io {
+    std::fs::read_to_string(path).map_err(|error| MtspError::Io {
         path: path.to_path_buf(),
-        source,
+        error,
     })
 }
