@@ -11,28 +11,18 @@
 #![no_main]
 
 use std::io::{Cursor, Write};
-use std::ops::Range;
 
 use flate2::write::GzEncoder;
 use flate2::Compression;
 use libfuzzer_sys::fuzz_target;
+use somkit_fuzz::{check_dataset, options, row_range};
 use somkit_io::idx::{self, IdxOptions};
 
-fn row_range(mode: u8, a: u8, b: u8) -> Option<Range<usize>> {
-    let (a, b) = (usize::from(a), usize::from(b));
-    match mode & 3 {
-        0 => None,
-        1 => Some(a % 8..a % 8 + b % 8),
-        2 => Some(a..b),
-        _ => Some(a % 8..usize::MAX),
-    }
-}
-
 fuzz_target!(|input: &[u8]| {
-    let [c, a, b, file @ ..] = input else {
+    let Some(([c, a, b], file)) = options(input) else {
         return;
     };
-    let range = row_range(*c, *a, *b);
+    let range = row_range(c, a, b);
     let compressed;
     let file = if c & 8 != 0 {
         let mut encoder = GzEncoder::new(Vec::new(), Compression::fast());
@@ -52,9 +42,8 @@ fuzz_target!(|input: &[u8]| {
             let header = header
                 .as_ref()
                 .expect("a file that loads has a readable header");
-            assert!(data.dim() > 0);
+            check_dataset(&data);
             assert_eq!(data.dim(), header.dim());
-            assert_eq!(data.values().len(), data.rows() * data.dim());
             assert_eq!(
                 data.rows(),
                 range.clone().map_or(header.rows(), |r| r.len())

@@ -8,26 +8,16 @@
 #![no_main]
 
 use std::io::{Cursor, Seek, SeekFrom};
-use std::ops::Range;
 
 use libfuzzer_sys::fuzz_target;
+use somkit_fuzz::{check_dataset, options, row_range};
 use somkit_io::npy::{self, NpyOptions};
 
-fn row_range(mode: u8, a: u8, b: u8) -> Option<Range<usize>> {
-    let (a, b) = (usize::from(a), usize::from(b));
-    match mode & 3 {
-        0 => None,
-        1 => Some(a % 8..a % 8 + b % 8),
-        2 => Some(a..b),
-        _ => Some(a % 8..usize::MAX),
-    }
-}
-
 fuzz_target!(|input: &[u8]| {
-    let [c, a, b, file @ ..] = input else {
+    let Some(([c, a, b], file)) = options(input) else {
         return;
     };
-    let range = row_range(*c, *a, *b);
+    let range = row_range(c, a, b);
     let mut options = NpyOptions::new();
     if let Some(range) = range.clone() {
         options = options.rows(range);
@@ -43,9 +33,8 @@ fuzz_target!(|input: &[u8]| {
     match &loaded {
         Ok(data) => {
             let header = header.expect("a file that loads has a readable header");
-            assert!(data.dim() > 0);
+            check_dataset(&data);
             assert_eq!(data.dim(), header.dim());
-            assert_eq!(data.values().len(), data.rows() * data.dim());
             let expected = range.map_or(header.rows(), |r| r.len());
             assert_eq!(data.rows(), expected);
         }

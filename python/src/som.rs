@@ -7,7 +7,7 @@ use pyo3::exceptions::{PyIndexError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyTuple};
 use rayon::prelude::*;
-use somkit::{EpochReport, Observer, Record, Samples, Som, TrainConfig, VectorDistance};
+use somkit::{EpochReport, MissingPolicy, Observer, Record, Samples, Som, TrainConfig, VectorDistance};
 
 use crate::arrays::{read_f32, values};
 use crate::config;
@@ -39,11 +39,7 @@ type ClassesAndCounts<'py> = (Vec<String>, Bound<'py, PyArray2<u64>>);
 
 /// Checked samples from a borrowed buffer.
 fn samples(values: &[f32], dim: usize, allow_missing: bool) -> somkit::Result<Samples<'_>> {
-    if allow_missing {
-        Samples::with_missing(values, dim)
-    } else {
-        Samples::new(values, dim)
-    }
+    Samples::checked(values, dim, MissingPolicy::allowing(allow_missing))
 }
 
 /// Refuses a sample with an infinite component, a NaN unless `allow_missing`, or a finite

@@ -11,6 +11,7 @@ use std::time::Instant;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
+use serde::Serialize;
 
 use crate::error::Result;
 use crate::exact;
@@ -61,7 +62,7 @@ impl ComparisonConfig {
 }
 
 /// Figures of one method over all instances.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MethodSummary {
     /// Method name.
     pub name: String,

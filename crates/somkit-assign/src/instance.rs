@@ -64,15 +64,7 @@ impl Instance {
 
     /// The same instance with target demands: target j needs n_j ≥ 1 robots.
     pub fn with_demands(mut self, demands: Vec<usize>) -> Result<Self> {
-        if demands.len() != self.targets.len() {
-            return Err(AssignError::DemandCountMismatch {
-                demands: demands.len(),
-                targets: self.targets.len(),
-            });
-        }
-        if let Some(target) = demands.iter().position(|&n| n == 0) {
-            return Err(AssignError::ZeroDemand { target });
-        }
+        check_demands(&demands, &self.targets)?;
         self.demands = Some(demands);
         Ok(self)
     }
@@ -315,4 +307,18 @@ impl Instance {
         }
         s
     }
+}
+
+/// Refuses demands that are not one per target, or that hold a zero.
+pub(crate) fn check_demands(demands: &[usize], targets: &[Point]) -> Result<()> {
+    if demands.len() != targets.len() {
+        return Err(AssignError::DemandCountMismatch {
+            demands: demands.len(),
+            targets: targets.len(),
+        });
+    }
+    if let Some(target) = demands.iter().position(|&n| n == 0) {
+        return Err(AssignError::ZeroDemand { target });
+    }
+    Ok(())
 }

@@ -16,8 +16,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{AssignError, Result, Role};
-use crate::instance::Instance;
-use crate::point::Point;
+use crate::instance::{check_demands, Instance};
+use crate::point::{check_points, Point};
 
 /// Whether a robot takes one target or may serve several.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -104,17 +104,9 @@ impl Problem {
         if robots.is_empty() {
             return Err(AssignError::NoRobots);
         }
-        crate::point::check_points(Role::Robot, &robots)?;
-        crate::point::check_points(Role::Target, &targets)?;
-        if need.len() != targets.len() {
-            return Err(AssignError::DemandCountMismatch {
-                demands: need.len(),
-                targets: targets.len(),
-            });
-        }
-        if let Some(target) = need.iter().position(|&n| n == 0) {
-            return Err(AssignError::ZeroDemand { target });
-        }
+        check_points(Role::Robot, &robots)?;
+        check_points(Role::Target, &targets)?;
+        check_demands(&need, &targets)?;
         let (k, m) = (robots.len(), targets.len());
         let p = Problem {
             robots,

@@ -12,12 +12,9 @@ use somkit_io::csv::{CsvOptions, Header};
 use somkit_io::idx::IdxOptions;
 use somkit_io::{Dataset, Format, LoadErrorKind, LoadOptions};
 
-/// Flags every subcommand takes.
+/// Where the results go and how they are shown.
 #[derive(Args, Debug, Clone, Default)]
-pub struct Common {
-    /// Seed of every random choice (the same seed gives the same results).
-    #[arg(long, default_value_t = 1, value_name = "N")]
-    pub seed: u64,
+pub struct OutputArgs {
     /// Folder the results are written to (created when needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -32,10 +29,27 @@ pub struct Common {
     pub svg: bool,
 }
 
-impl Common {
+impl OutputArgs {
     /// The output folder: `--out`, or `default` in the current folder.
     pub fn out_dir(&self, default: &str) -> PathBuf {
         self.out.clone().unwrap_or_else(|| PathBuf::from(default))
+    }
+}
+
+/// Flags every subcommand takes: a seed and the output flags.
+#[derive(Args, Debug, Clone, Default)]
+pub struct Common {
+    /// Seed of every random choice (the same seed gives the same results).
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    pub seed: u64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+impl Common {
+    /// The output folder: `--out`, or `default` in the current folder.
+    pub fn out_dir(&self, default: &str) -> PathBuf {
+        self.output.out_dir(default)
     }
 }
 
@@ -148,11 +162,7 @@ impl InputArgs {
             path: self.input.clone(),
             options,
             label_file: self.label_file.clone(),
-            missing: if self.allow_missing {
-                MissingPolicy::Skip
-            } else {
-                MissingPolicy::Reject
-            },
+            missing: MissingPolicy::allowing(self.allow_missing),
             wants_labels: self.labels.is_some() || self.label_file.is_some(),
             header: self.header,
         })

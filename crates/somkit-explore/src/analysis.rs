@@ -312,19 +312,11 @@ fn rank_measures(page: &Explorer) -> (somkit::Result<f64>, somkit::Result<f64>, 
             .flat_map(|&i| data.row(i).iter().copied())
             .collect();
         note += &format!(", on {n} of {} samples (seed {})", data.len(), page.seed);
-        Samples::checked(&values, data.dim(), missing_policy(data))
+        Samples::checked(&values, data.dim(), data.policy())
             .and_then(|subset| som.trust_and_preservation(&subset, k))
     };
     match result {
         Ok((t, p)) => (Ok(t), Ok(p), note),
         Err(e) => (Err(e.clone()), Err(e), note),
-    }
-}
-
-fn missing_policy(data: &Samples) -> somkit::MissingPolicy {
-    if data.has_missing() {
-        somkit::MissingPolicy::Skip
-    } else {
-        somkit::MissingPolicy::Reject
     }
 }

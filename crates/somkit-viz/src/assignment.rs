@@ -6,13 +6,15 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::axes::{check_drawable, check_drawable_points, finite_range, y_label_width};
+use crate::axes::{
+    check_drawable, check_drawable_points, finite_range, style_mesh, y_label_width,
+};
 use crate::error::{Result, VizError};
 use crate::labels::{place_labels, Box2, LabelItem};
 use crate::layout::{inset, split_h, ChartFrame};
 use crate::legend::{draw_legend, legend_width, Swatch};
 use crate::output::{render, Scene};
-use crate::palette::{self, INK};
+use crate::palette;
 use crate::text::{axis_formatter, draw_title, font, label_size, title_size, width};
 use crate::validate;
 
@@ -221,19 +223,13 @@ impl Scene for AssignmentScene<'_> {
         let x_fmt = axis_formatter(x0, x1, 8);
         let y_fmt = axis_formatter(y0, y1, 8);
         let mut chart = builder().build_cartesian_2d(x0..x1, y0..y1)?;
-        chart
-            .configure_mesh()
+        style_mesh(&mut chart.configure_mesh(), text)
             .x_desc("x")
             .y_desc("y")
             .x_labels(8)
             .y_labels(8)
             .x_label_formatter(&x_fmt)
             .y_label_formatter(&y_fmt)
-            .label_style(font(text * 0.85).color(&INK))
-            .axis_desc_style(font(text).color(&INK))
-            .axis_style(INK)
-            .light_line_style(RGBColor(242, 242, 242))
-            .bold_line_style(RGBColor(225, 225, 225))
             .draw()?;
 
         for (i, path) in self.trajectories.iter().enumerate() {

@@ -3,12 +3,13 @@
 
 use std::ops::Range;
 
-use plotters::chart::SeriesLabelPosition;
+use plotters::chart::{MeshStyle, SeriesLabelPosition};
 use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::text::width;
+use crate::palette::{INK, MESH_BOLD, MESH_LIGHT};
+use crate::text::{font, width};
 
 /// Largest magnitude a chart coordinate may have: beyond it, padding and tick arithmetic
 /// could overflow. Log axes also need values of at least `1 / COORD_LIMIT`.
@@ -310,6 +311,25 @@ pub(crate) fn finite_range(values: impl IntoIterator<Item = f64>) -> Option<(f64
             None => Some((v, v)),
             Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
         })
+}
+
+/// The look every x-y chart's mesh shares: ink-coloured axes, tick labels at 0.85 × `text`
+/// pixels and axis names at `text`, and light grey grid lines. Each chart adds its own
+/// labels, counts and formatters.
+pub(crate) fn style_mesh<'m, 'a, 'b, X, Y, XT, YT, DB>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+    text: f64,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: Ranged<ValueType = XT> + ValueFormatter<XT>,
+    Y: Ranged<ValueType = YT> + ValueFormatter<YT>,
+    DB: DrawingBackend,
+{
+    mesh.label_style(font(text * 0.85).color(&INK))
+        .axis_desc_style(font(text).color(&INK))
+        .axis_style(INK)
+        .light_line_style(MESH_LIGHT)
+        .bold_line_style(MESH_BOLD)
 }
 
 #[cfg(test)]

@@ -8,6 +8,7 @@ use plotters::style::FontTransform;
 
 use crate::colormap::Colormap;
 use crate::error::Result;
+use crate::layout::inset;
 use crate::palette::INK;
 use crate::text::{font, tick_formatter, width};
 
@@ -23,6 +24,24 @@ fn ticks(lo: f64, hi: f64, count: usize) -> Vec<f64> {
     } else {
         vec![lo, hi]
     }
+}
+
+/// The part of `bar_area` level with a map drawn at `map_bounds` (its pixel box: left,
+/// top, right, bottom, in the coordinates of the area both sit in), `gap` pixels from it.
+pub(crate) fn level_with<DB: DrawingBackend>(
+    bar_area: &DrawingArea<DB, Shift>,
+    map_bounds: (i32, i32, i32, i32),
+    gap: u32,
+) -> DrawingArea<DB, Shift> {
+    let (_, top, _, bottom) = map_bounds;
+    let (_, bh) = bar_area.dim_in_pixel();
+    inset(
+        bar_area,
+        top.max(0) as u32,
+        (bh as i32 - bottom).max(0) as u32,
+        gap,
+        0,
+    )
 }
 
 /// A colour bar's layout: tick values, their labels and the width it all needs.

@@ -10,8 +10,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::axes::{
-    densify, drawable, finite_range, legend_box, padded, padded_log, resolve_corner, y_label_width,
-    Corner, LogAxis,
+    densify, drawable, finite_range, legend_box, padded, padded_log, resolve_corner, style_mesh,
+    y_label_width, Corner, LogAxis,
 };
 use crate::error::{Result, VizError};
 use crate::layout::ChartFrame;
@@ -220,8 +220,7 @@ impl CurveScene<'_> {
         }
         .fit(area.dim_in_pixel());
         let mut chart = frame.builder(area).build_cartesian_2d(x, y)?;
-        chart
-            .configure_mesh()
+        style_mesh(&mut chart.configure_mesh(), text)
             .x_desc(o.x_label.as_str())
             .y_desc(o.y_label.as_str())
             .x_labels(x_count)
@@ -230,11 +229,6 @@ impl CurveScene<'_> {
             .y_label_formatter(fmt_y)
             .x_max_light_lines(x_light)
             .y_max_light_lines(y_light)
-            .label_style(font(text * 0.85).color(&INK))
-            .axis_desc_style(font(text).color(&INK))
-            .axis_style(INK)
-            .light_line_style(RGBColor(235, 235, 235))
-            .bold_line_style(RGBColor(215, 215, 215))
             .draw()?;
         let line_w = if o.size.0.min(o.size.1) >= 500 { 2 } else { 1 };
         for (i, (s, runs)) in self.series.iter().zip(&self.pieces).enumerate() {

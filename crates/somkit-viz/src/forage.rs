@@ -7,6 +7,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use crate::axes::style_mesh;
 use crate::error::{Result, VizError};
 use crate::layout::{inset, split_h, ChartFrame};
 use crate::legend::{draw_legend, legend_width, Swatch};
@@ -179,14 +180,10 @@ impl Scene for ForagePicture<'_> {
         let (hx, hy) = (per_px * f64::from(pw) / 2.0, per_px * f64::from(ph) / 2.0);
         let (x0, x1, y0, y1) = (w / 2.0 - hx, w / 2.0 + hx, h / 2.0 - hy, h / 2.0 + hy);
         let mut chart = builder().build_cartesian_2d(x0..x1, y0..y1)?;
-        chart
-            .configure_mesh()
+        style_mesh(&mut chart.configure_mesh(), text)
             .disable_mesh()
             .x_desc("x")
             .y_desc("y")
-            .label_style(font(text * 0.85).color(&INK))
-            .axis_desc_style(font(text).color(&INK))
-            .axis_style(INK)
             .draw()?;
         let grid_lines = (0..=s.width)
             .map(|x| vec![(f64::from(x), 0.0), (f64::from(x), h)])

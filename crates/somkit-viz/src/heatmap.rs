@@ -7,10 +7,10 @@ use plotters::prelude::*;
 use somkit::Grid;
 
 use crate::colormap::{Colormap, Normaliser};
-use crate::colour_bar::BarLayout;
+use crate::colour_bar::{level_with, BarLayout};
 use crate::error::{Result, VizError};
 use crate::grid_cells::CellLayout;
-use crate::layout::{inset, inset_all, split_h};
+use crate::layout::{inset_all, split_h};
 use crate::output::{render, Scene};
 use crate::palette::{INK, MISSING};
 use crate::panel::{annotate_cells, draw_cells};
@@ -121,16 +121,7 @@ impl Scene for HeatScene<'_> {
             o.annotate,
             o.outline,
         )?;
-        // Align the bar with the map's drawn height.
-        let (_, top, _, bottom) = layout.bounds;
-        let (_, bh) = bar_area.dim_in_pixel();
-        let bar_area = inset(
-            &bar_area,
-            top.max(0) as u32,
-            (bh as i32 - bottom).max(0) as u32,
-            gap,
-            0,
-        );
+        let bar_area = level_with(&bar_area, layout.bounds, gap);
         bar.draw(&bar_area, o.colormap, range)
     }
 }

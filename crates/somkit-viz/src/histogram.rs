@@ -7,7 +7,7 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use crate::axes::{check_drawable, legend_box, resolve_corner, y_label_width, Corner};
+use crate::axes::{check_drawable, legend_box, resolve_corner, style_mesh, y_label_width, Corner};
 use crate::error::{Result, VizError};
 use crate::layout::ChartFrame;
 use crate::output::{render, Scene};
@@ -139,8 +139,7 @@ impl Scene for HistogramScene<'_> {
         }
         .fit(body.dim_in_pixel());
         let mut chart = frame.builder(&body).build_cartesian_2d(x0..x1, 0.0..y1)?;
-        chart
-            .configure_mesh()
+        style_mesh(&mut chart.configure_mesh(), text)
             .disable_x_mesh()
             .x_desc(o.x_label.as_str())
             .y_desc(o.y_label.as_str())
@@ -148,11 +147,6 @@ impl Scene for HistogramScene<'_> {
             .y_labels(8)
             .x_label_formatter(&x_fmt)
             .y_label_formatter(&y_fmt)
-            .label_style(font(text * 0.85).color(&INK))
-            .axis_desc_style(font(text).color(&INK))
-            .axis_style(INK)
-            .light_line_style(RGBColor(240, 240, 240))
-            .bold_line_style(RGBColor(220, 220, 220))
             .draw()?;
         // Outline the bars only when they are wide enough for the outline not to swamp them.
         let (pw, _) = chart.plotting_area().dim_in_pixel();

@@ -51,3 +51,9 @@ pub(crate) const MISSING: RGBColor = RGBColor(0xd0, 0xd0, 0xd0);
 
 /// Dark grey for axes, outlines and text.
 pub(crate) const INK: RGBColor = RGBColor(0x20, 0x20, 0x20);
+
+/// The light grid lines of an x-y chart, between the labelled ones.
+pub(crate) const MESH_LIGHT: RGBColor = RGBColor(240, 240, 240);
+
+/// The grid lines of an x-y chart at its labelled ticks.
+pub(crate) const MESH_BOLD: RGBColor = RGBColor(220, 220, 220);

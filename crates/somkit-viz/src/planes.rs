@@ -8,7 +8,7 @@ use plotters::prelude::*;
 use somkit::Grid;
 
 use crate::colormap::{Colormap, Normaliser};
-use crate::colour_bar::BarLayout;
+use crate::colour_bar::{level_with, BarLayout};
 use crate::error::{Result, VizError};
 use crate::grid_cells::CellLayout;
 use crate::heatmap::draw_heat_panel;
@@ -201,15 +201,7 @@ impl PlanesScene<'_> {
             false,
         )?;
         if let (Some(norm), Some(bar)) = (norm, bar) {
-            let (_, top, _, bottom) = layout.bounds;
-            let (_, bh) = bar_area.dim_in_pixel();
-            let bar_area = inset(
-                &bar_area,
-                top.max(0) as u32,
-                (bh as i32 - bottom).max(0) as u32,
-                6,
-                0,
-            );
+            let bar_area = level_with(&bar_area, layout.bounds, 6);
             bar.draw(&bar_area, self.options.colormap, norm.axis_range())?;
         }
         Ok(())

@@ -5,12 +5,12 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::axes::{drawable, finite_range, padded, y_label_width};
+use crate::axes::{drawable, finite_range, padded, style_mesh, y_label_width};
 use crate::error::{Result, VizError};
 use crate::layout::ChartFrame;
 use crate::output::{render, Scene};
-use crate::palette::{self, INK};
-use crate::text::{axis_formatter, draw_title, font, label_size, title_size};
+use crate::palette;
+use crate::text::{axis_formatter, draw_title, label_size, title_size};
 use crate::validate;
 
 /// The straight line drawn for comparison on a QQ plot.
@@ -170,19 +170,13 @@ impl Scene for QqScene<'_> {
         }
         .fit(body.dim_in_pixel());
         let mut chart = frame.builder(&body).build_cartesian_2d(x0..x1, y0..y1)?;
-        chart
-            .configure_mesh()
+        style_mesh(&mut chart.configure_mesh(), text)
             .x_desc(o.x_label.as_str())
             .y_desc(o.y_label.as_str())
             .x_labels(8)
             .y_labels(8)
             .x_label_formatter(&x_fmt)
             .y_label_formatter(&y_fmt)
-            .label_style(font(text * 0.85).color(&INK))
-            .axis_desc_style(font(text).color(&INK))
-            .axis_style(INK)
-            .light_line_style(RGBColor(240, 240, 240))
-            .bold_line_style(RGBColor(220, 220, 220))
             .draw()?;
         if let Some(segment) = self
             .line

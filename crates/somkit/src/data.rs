@@ -63,6 +63,18 @@ pub enum MissingPolicy {
     Skip,
 }
 
+impl MissingPolicy {
+    /// [`MissingPolicy::Skip`] when missing values are allowed, [`MissingPolicy::Reject`]
+    /// otherwise: the policy of an `allow_missing` flag.
+    pub fn allowing(allow_missing: bool) -> MissingPolicy {
+        if allow_missing {
+            MissingPolicy::Skip
+        } else {
+            MissingPolicy::Reject
+        }
+    }
+}
+
 /// A validated, borrowed block of samples.
 #[derive(Debug, Clone)]
 pub struct Samples<'a> {
@@ -186,6 +198,30 @@ impl<'a> Samples<'a> {
     /// Whether row `i` holds a missing value.
     pub fn row_has_missing(&self, i: usize) -> bool {
         self.missing_rows.binary_search(&i).is_ok()
+    }
+
+    /// The policy these samples pass: [`MissingPolicy::Skip`] when a value is missing,
+    /// [`MissingPolicy::Reject`] otherwise. Samples derived from these (scaled, joined)
+    /// are checked again under it.
+    pub fn policy(&self) -> MissingPolicy {
+        MissingPolicy::allowing(self.has_missing())
+    }
+
+    /// The bounding box: per column the smallest and the largest value that is not
+    /// missing (+∞ and −∞ for a column with no value).
+    pub fn bounds(&self) -> (Vec<f32>, Vec<f32>) {
+        let dim = self.dim;
+        let mut lo = vec![f32::INFINITY; dim];
+        let mut hi = vec![f32::NEG_INFINITY; dim];
+        for x in self.values.chunks_exact(dim) {
+            for c in 0..dim {
+                if !x[c].is_nan() {
+                    lo[c] = lo[c].min(x[c]);
+                    hi[c] = hi[c].max(x[c]);
+                }
+            }
+        }
+        (lo, hi)
     }
 }
 

@@ -81,7 +81,7 @@ impl Som {
                 }
             }
             Init::Uniform => {
-                let (lo, hi) = bounding_box(data);
+                let (lo, hi) = data.bounds();
                 for w in codebook.chunks_exact_mut(dim) {
                     for (c, v) in w.iter_mut().enumerate() {
                         let u: f32 = rng.random();
@@ -113,21 +113,6 @@ impl Som {
         crate::kernels::flush_all(&mut codebook);
         Som::new(grid, dim, codebook)
     }
-}
-
-fn bounding_box(data: &Samples) -> (Vec<f32>, Vec<f32>) {
-    let dim = data.dim();
-    let mut lo = vec![f32::INFINITY; dim];
-    let mut hi = vec![f32::NEG_INFINITY; dim];
-    for x in data.values().chunks_exact(dim) {
-        for c in 0..dim {
-            if !x[c].is_nan() {
-                lo[c] = lo[c].min(x[c]);
-                hi[c] = hi[c].max(x[c]);
-            }
-        }
-    }
-    (lo, hi)
 }
 
 fn feature_means(data: &Samples) -> Vec<f32> {

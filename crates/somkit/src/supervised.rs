@@ -12,7 +12,7 @@
 //! (unscaled). A class label becomes a one-hot output layer ([`one_hot`]); the predicted
 //! class is the largest output.
 
-use crate::data::Samples;
+use crate::data::{MissingPolicy, Samples};
 use crate::error::{Result, SomError};
 use crate::grid::Grid;
 use crate::init::Init;
@@ -114,12 +114,8 @@ impl SupervisedSom {
             joined.extend(x.row(i).iter().map(|v| v * x_factor));
             joined.extend(y.row(i).iter().map(|v| v * y_factor));
         }
-        let missing = x.has_missing() || y.has_missing();
-        let z = if missing {
-            Samples::with_missing(&joined, x_dim + y_dim)?
-        } else {
-            Samples::new(&joined, x_dim + y_dim)?
-        };
+        let policy = MissingPolicy::allowing(x.has_missing() || y.has_missing());
+        let z = Samples::checked(&joined, x_dim + y_dim, policy)?;
         let mut joint = Som::initialised(grid, &z, init, seed)?;
         trainer.train(&mut joint, &z, &mut ())?;
         let x_map = input_part(&joint, x_dim)?;
@@ -158,11 +154,7 @@ impl SupervisedSom {
             });
         }
         let scaled: Vec<f32> = x.values().iter().map(|v| v * self.x_factor).collect();
-        let s = if x.has_missing() {
-            Samples::with_missing(&scaled, self.x_dim)?
-        } else {
-            Samples::new(&scaled, self.x_dim)?
-        };
+        let s = Samples::checked(&scaled, self.x_dim, x.policy())?;
         Ok(self.x_map.bmus(&s)?.into_iter().map(|b| b.unit).collect())
     }
 

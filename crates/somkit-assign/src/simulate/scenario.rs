@@ -44,7 +44,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{AssignError, Result, Role};
-use crate::point::Point;
+use crate::instance::check_demands;
+use crate::point::{check_points, Point};
 
 /// Whether robots take one target each, may serve several, or whichever fits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -273,18 +274,10 @@ impl Scenario {
         if self.total_targets() == 0 {
             return Err(AssignError::NoTargets);
         }
-        crate::point::check_points(Role::Robot, &self.robots)?;
-        crate::point::check_points(Role::Target, &self.targets)?;
+        check_points(Role::Robot, &self.robots)?;
+        check_points(Role::Target, &self.targets)?;
         if let Some(d) = &self.demands {
-            if d.len() != self.targets.len() {
-                return Err(AssignError::DemandCountMismatch {
-                    demands: d.len(),
-                    targets: self.targets.len(),
-                });
-            }
-            if let Some(target) = d.iter().position(|&n| n == 0) {
-                return Err(AssignError::ZeroDemand { target });
-            }
+            check_demands(d, &self.targets)?;
         }
         positive("speed", self.speed)?;
         if self.max_steps == 0 {

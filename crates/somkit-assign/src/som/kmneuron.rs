@@ -127,38 +127,13 @@ impl KmNeuronParams {
 
     /// Checks every parameter.
     pub fn check(&self) -> Result<()> {
-        let bad = |name, value: f64, reason| {
-            Err(AssignError::InvalidParameter {
-                name,
-                value: value.to_string(),
-                reason,
-            })
-        };
-        if !(self.beta > 0.0 && self.beta <= 1.0) {
-            return bad("beta", self.beta, "must lie in (0, 1]");
-        }
-        if !(self.alpha >= 0.0 && self.alpha < 1.0) {
-            return bad("alpha", self.alpha, "must lie in [0, 1)");
-        }
-        if !(self.g0.is_finite() && self.g0 > 0.0) {
-            return bad("g0", self.g0, "must be finite and positive");
-        }
-        if !(self.radius.is_finite() && self.radius >= 0.0) {
-            return bad("radius", self.radius, "must be finite and non-negative");
-        }
-        if !(self.eta >= 0.0 && self.eta < 0.5) {
-            return bad("eta", self.eta, "must lie in [0, 0.5)");
-        }
+        check_shared_dynamics!(self)?;
         if !(self.workload >= 0.0 && self.workload <= 1.0) {
-            return bad("workload", self.workload, "must lie in [0, 1]");
-        }
-        if let Some(e) = self.epsilon {
-            if !(e.is_finite() && e >= 0.0) {
-                return bad("epsilon", e, "must be finite and non-negative");
-            }
-        }
-        if self.max_epochs == 0 {
-            return bad("max_epochs", 0.0, "at least one epoch is needed");
+            return Err(AssignError::InvalidParameter {
+                name: "workload",
+                value: self.workload.to_string(),
+                reason: "must lie in [0, 1]",
+            });
         }
         Ok(())
     }

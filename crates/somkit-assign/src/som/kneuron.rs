@@ -22,7 +22,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use super::{finish, SomOutcome};
-use crate::error::{AssignError, Result};
+use crate::error::Result;
 use crate::instance::Instance;
 use crate::point::Point;
 
@@ -138,37 +138,7 @@ impl KNeuronParams {
 
     /// Checks every parameter.
     pub fn check(&self) -> Result<()> {
-        let bad = |name, value: f64, reason| {
-            Err(AssignError::InvalidParameter {
-                name,
-                value: value.to_string(),
-                reason,
-            })
-        };
-        if !(self.beta > 0.0 && self.beta <= 1.0) {
-            return bad("beta", self.beta, "must lie in (0, 1]");
-        }
-        if !(self.alpha >= 0.0 && self.alpha < 1.0) {
-            return bad("alpha", self.alpha, "must lie in [0, 1)");
-        }
-        if !(self.g0.is_finite() && self.g0 > 0.0) {
-            return bad("g0", self.g0, "must be finite and positive");
-        }
-        if !(self.radius.is_finite() && self.radius >= 0.0) {
-            return bad("radius", self.radius, "must be finite and non-negative");
-        }
-        if !(self.eta >= 0.0 && self.eta < 0.5) {
-            return bad("eta", self.eta, "must lie in [0, 0.5)");
-        }
-        if let Some(e) = self.epsilon {
-            if !(e.is_finite() && e >= 0.0) {
-                return bad("epsilon", e, "must be finite and non-negative");
-            }
-        }
-        if self.max_epochs == 0 {
-            return bad("max_epochs", 0.0, "at least one epoch is needed");
-        }
-        Ok(())
+        check_shared_dynamics!(self)
     }
 }
 

@@ -8,6 +8,16 @@
 //!   down and targets that move. Its plans are feasible by construction (they are read
 //!   from the winners), so it needs no completion.
 
+/// `check_dynamics` on the shared fields of a parameter set (KNeuronParams,
+/// KmNeuronParams).
+macro_rules! check_shared_dynamics {
+    ($p:expr) => {
+        super::check_dynamics(
+            $p.beta, $p.alpha, $p.g0, $p.radius, $p.eta, $p.epsilon, $p.max_epochs,
+        )
+    };
+}
+
 pub mod kmneuron;
 pub mod kneuron;
 
@@ -15,7 +25,7 @@ pub use kmneuron::{KmNeuronParams, KmNeuronSom, KmOutcome, Network};
 pub use kneuron::{KNeuronParams, KNeuronSom, Scaling};
 
 use crate::assignment::Assignment;
-use crate::error::Result;
+use crate::error::{AssignError, Result};
 use crate::exact;
 use crate::instance::Instance;
 use crate::point::{polyline_length, Point};
@@ -153,4 +163,48 @@ fn nearest(points: &[Point], p: Point) -> (usize, f64) {
         }
     }
     (best.0, best.1.sqrt())
+}
+
+/// Checks the parameters of the neuron dynamics that both models share (see [`kneuron`]):
+/// the first one out of its range is refused, by name.
+pub(crate) fn check_dynamics(
+    beta: f64,
+    alpha: f64,
+    g0: f64,
+    radius: f64,
+    eta: f64,
+    epsilon: Option<f64>,
+    max_epochs: usize,
+) -> Result<()> {
+    let bad = |name, value: f64, reason| {
+        Err(AssignError::InvalidParameter {
+            name,
+            value: value.to_string(),
+            reason,
+        })
+    };
+    if !(beta > 0.0 && beta <= 1.0) {
+        return bad("beta", beta, "must lie in (0, 1]");
+    }
+    if !(alpha >= 0.0 && alpha < 1.0) {
+        return bad("alpha", alpha, "must lie in [0, 1)");
+    }
+    if !(g0.is_finite() && g0 > 0.0) {
+        return bad("g0", g0, "must be finite and positive");
+    }
+    if !(radius.is_finite() && radius >= 0.0) {
+        return bad("radius", radius, "must be finite and non-negative");
+    }
+    if !(eta >= 0.0 && eta < 0.5) {
+        return bad("eta", eta, "must lie in [0, 0.5)");
+    }
+    if let Some(e) = epsilon {
+        if !(e.is_finite() && e >= 0.0) {
+            return bad("epsilon", e, "must be finite and non-negative");
+        }
+    }
+    if max_epochs == 0 {
+        return bad("max_epochs", 0.0, "at least one epoch is needed");
+    }
+    Ok(())
 }

@@ -51,9 +51,9 @@ pub fn run(args: AssignArgs) -> Result<()> {
     inst.check_cover()
         .context("the instance cannot be solved with one target per robot")?;
     let som = KNeuronSom::new(params)?;
-    let progress = Progress::new(args.common.quiet);
+    let progress = Progress::new(args.common.output.quiet);
     let methods = methods_for(args.method, &inst)?;
-    let out = OutDir::new(args.common.out_dir("out/assign"), args.common.svg);
+    let out = OutDir::new(args.common.out_dir("out/assign"), args.common.output.svg);
     out.begin("assign")?;
     if methods.contains(&Method::Exact) {
         check_exact_memory(inst.num_robots(), args.memory_limit)?;
@@ -90,7 +90,7 @@ pub fn run(args: AssignArgs) -> Result<()> {
     }
     out.write_json("result.json", &obj)?;
     out.commit()?;
-    if args.common.json {
+    if args.common.output.json {
         print_json(&obj);
     } else {
         print!("{}", solved_table(&solved, optimum));

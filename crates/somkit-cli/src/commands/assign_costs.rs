@@ -51,7 +51,7 @@ pub struct CostFile {
 
 /// Runs `somkit assign --costs FILE`: solves, writes `result.json`, prints JSON or a table.
 pub fn run(path: &Path, args: &CostsArgs, common: &Common) -> Result<()> {
-    let out = OutDir::new(common.out_dir("out/assign"), common.svg);
+    let out = OutDir::new(common.out_dir("out/assign"), common.output.svg);
     out.begin("assign")?;
     let matrix = read(path)?;
     let goal = if args.maximize {
@@ -71,12 +71,12 @@ pub fn run(path: &Path, args: &CostsArgs, common: &Common) -> Result<()> {
     let obj = result_json(path, &matrix, goal, &solution);
     out.write_json("result.json", &obj)?;
     out.commit()?;
-    if common.json {
+    if common.output.json {
         print_json(&obj);
     } else {
         print!("{}", pairs_table(&matrix, &solution));
         println!("total cost {}", solution.cost);
-        Progress::new(common.quiet).note(format!("wrote {}", out.root().display()));
+        Progress::new(common.output.quiet).note(format!("wrote {}", out.root().display()));
     }
     Ok(())
 }

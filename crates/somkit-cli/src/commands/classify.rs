@@ -31,8 +31,8 @@ pub struct ClassifyArgs {
 /// Runs `somkit classify`.
 pub fn run(args: ClassifyArgs) -> Result<()> {
     let spec = args.input.spec()?;
-    let progress = Progress::new(args.common.quiet);
-    let out = args.common.out.as_ref().map(|dir| OutDir::new(dir, false));
+    let progress = Progress::new(args.common.output.quiet);
+    let out = args.common.output.out.as_ref().map(|dir| OutDir::new(dir, false));
     if let Some(out) = &out {
         out.begin("classify")?;
     }
@@ -70,7 +70,7 @@ pub fn run(args: ClassifyArgs) -> Result<()> {
         }
         None => None,
     };
-    if args.common.json {
+    if args.common.output.json {
         print_json(&json!({
             "samples": predicted.len(),
             "accuracy": acc,

@@ -29,13 +29,13 @@ pub struct ColorsArgs {
 pub fn run(args: ColorsArgs) -> Result<()> {
     let plan = ColoursPlan::new(args.quick, args.seeds, args.common.seed)?;
     let data = DataDir::locate(args.data.data_dir.as_deref())?;
-    let progress = Progress::new(args.common.quiet);
-    let out = OutDir::new(args.common.out_dir("out/colors"), args.common.svg);
+    let progress = Progress::new(args.common.output.quiet);
+    let out = OutDir::new(args.common.out_dir("out/colors"), args.common.output.svg);
     out.begin("colors")?;
     let result = experiment(&plan, &data, &out, &progress)?;
     out.write_json("colors.json", &result)?;
     out.commit()?;
-    if args.common.json {
+    if args.common.output.json {
         print_json(&result);
     } else {
         print!("{}", rate_table(&result));

@@ -34,13 +34,13 @@ pub struct DigitsArgs {
 pub fn run(args: DigitsArgs) -> Result<()> {
     let plan = DigitsPlan::new(args.quick, args.epochs, args.side, args.common.seed)?;
     let data = DataDir::locate(args.data.data_dir.as_deref())?;
-    let progress = Progress::new(args.common.quiet);
-    let out = OutDir::new(args.common.out_dir("out/digits"), args.common.svg);
+    let progress = Progress::new(args.common.output.quiet);
+    let out = OutDir::new(args.common.out_dir("out/digits"), args.common.output.svg);
     out.begin("digits")?;
     let result = experiment(&plan, &data, &out, &progress)?;
     out.write_json("digits.json", &result)?;
     out.commit()?;
-    if args.common.json {
+    if args.common.output.json {
         print_json(&result);
     } else {
         print!("{}", run_table(&result));

@@ -34,8 +34,8 @@ pub struct EnumerateArgs {
 pub fn run(args: EnumerateArgs) -> Result<()> {
     let params = args.som.params(args.common.seed)?;
     let inst = args.source.instance(args.common.seed)?;
-    let progress = Progress::new(args.common.quiet);
-    let out = OutDir::new(args.common.out_dir("out/enumerate"), args.common.svg);
+    let progress = Progress::new(args.common.output.quiet);
+    let out = OutDir::new(args.common.out_dir("out/enumerate"), args.common.output.svg);
     out.begin("enumerate")?;
     let r = analyse(
         &inst,
@@ -50,7 +50,7 @@ pub fn run(args: EnumerateArgs) -> Result<()> {
     out.write("instance.json", inst.to_json().as_bytes())?;
     out.write_json("enumeration.json", &value)?;
     out.commit()?;
-    if args.common.json {
+    if args.common.output.json {
         print_json(&value);
     } else {
         let mut t = Table::new(["measure", "value"]);

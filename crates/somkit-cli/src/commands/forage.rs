@@ -217,8 +217,8 @@ fn config(args: &ForageArgs) -> Result<MethodConfig> {
 /// Runs `somkit forage`.
 pub fn run(args: ForageArgs) -> Result<()> {
     let plan = ForagePlan::from_args(args)?;
-    let progress = Progress::new(plan.common.quiet || plan.common.json);
-    let out = OutDir::new(plan.common.out_dir("out/forage"), plan.common.svg);
+    let progress = Progress::new(plan.common.output.quiet || plan.common.output.json);
+    let out = OutDir::new(plan.common.out_dir("out/forage"), plan.common.output.svg);
     out.begin("forage")?;
     match &plan.source {
         Source::Scenario(s) => run_scenario(&plan, s, &out, &progress),
@@ -240,7 +240,7 @@ fn run_scenario(plan: &ForagePlan, s: &Scenario, out: &OutDir, progress: &Progre
     }
     files.push(out.write_json("forage.json", &runs)?.display().to_string());
     out.commit()?;
-    if plan.common.json {
+    if plan.common.output.json {
         print_json(&json!({
             "scenario": s.name(),
             "runs": runs.iter().map(run_json).collect::<Vec<_>>(),
@@ -315,7 +315,7 @@ fn run_experiments(
     )?;
     let path = out.write_json("forage_experiments.json", &results)?;
     out.commit()?;
-    if plan.common.json {
+    if plan.common.output.json {
         print_json(&json!({ "experiments": results, "file": path }));
         return Ok(());
     }

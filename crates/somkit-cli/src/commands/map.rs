@@ -68,8 +68,8 @@ pub fn csv_text(rows: &[Mapped]) -> String {
 /// Runs `somkit map`.
 pub fn run(args: MapArgs) -> Result<()> {
     let spec = args.input.spec()?;
-    let progress = Progress::new(args.common.quiet);
-    let out = args.common.out.as_ref().map(|dir| OutDir::new(dir, false));
+    let progress = Progress::new(args.common.output.quiet);
+    let out = args.common.output.out.as_ref().map(|dir| OutDir::new(dir, false));
     if let Some(out) = &out {
         out.begin("map")?;
     }
@@ -103,7 +103,7 @@ pub fn run(args: MapArgs) -> Result<()> {
         }
         None => None,
     };
-    if args.common.json {
+    if args.common.output.json {
         print_json(&serde_json::json!({
             "samples": rows.len(),
             "units": som.units(),

@@ -110,14 +110,14 @@ impl RolesArgs {
 /// Runs `somkit roles`.
 pub fn run(args: RolesArgs) -> Result<()> {
     let plan = args.plan()?;
-    let progress = Progress::new(args.common.quiet || args.common.json);
-    let out = OutDir::new(args.common.out_dir("out/roles"), args.common.svg);
+    let progress = Progress::new(args.common.output.quiet || args.common.output.json);
+    let out = OutDir::new(args.common.out_dir("out/roles"), args.common.output.svg);
     out.begin("roles")?;
     let result = experiment(&plan, &out, &progress)?;
     let path = out.write_json("roles.json", &result)?;
     out.commit()?;
     let files = pictures(&result);
-    if args.common.json {
+    if args.common.output.json {
         print_json(&json!({
             "comparisons": result.comparisons,
             "examples": result.examples,

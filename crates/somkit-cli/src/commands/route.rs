@@ -131,9 +131,9 @@ impl RoutePlan {
                 budget: budget(args.time, args.iterations)?,
                 seed: args.common.seed,
             },
-            out: OutDir::new(args.common.out_dir("out/route"), args.common.svg),
-            json: args.common.json,
-            quiet: args.common.quiet,
+            out: OutDir::new(args.common.out_dir("out/route"), args.common.output.svg),
+            json: args.common.output.json,
+            quiet: args.common.output.quiet,
         })
     }
 }

@@ -132,13 +132,13 @@ pub fn run(args: ShootArgs) -> Result<()> {
         .as_deref()
         .map(read_collection)
         .transpose()?;
-    let progress = Progress::new(args.common.quiet || args.common.json);
-    let out = OutDir::new(args.common.out_dir("out/shoot"), args.common.svg);
+    let progress = Progress::new(args.common.output.quiet || args.common.output.json);
+    let out = OutDir::new(args.common.out_dir("out/shoot"), args.common.output.svg);
     out.begin("shoot")?;
     let result = experiment(&plan, collection, &out, &progress)?;
     let path = out.write_json("shoot.json", &result)?;
     out.commit()?;
-    if args.common.json {
+    if args.common.output.json {
         print_json(&json!({
             "collection": result.collection,
             "shooters": result.shooters,

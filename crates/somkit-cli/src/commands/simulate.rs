@@ -15,6 +15,7 @@ use somkit_assign::Point;
 use somkit_viz::{draw_assignment, AssignmentOptions};
 
 use crate::animation::GifWriter;
+use crate::args::OutputArgs;
 use crate::output::{print_json, OutDir};
 use crate::progress::Progress;
 use crate::table::{num, Table};
@@ -35,18 +36,8 @@ pub struct SimulateArgs {
     /// Frames of the animation at most, spread evenly over the run (0: no animation).
     #[arg(long, default_value_t = 60, value_name = "N")]
     pub frames: usize,
-    /// Folder the results are written to (created when needed).
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// Print one JSON object on standard output instead of a table.
-    #[arg(long)]
-    pub json: bool,
-    /// No progress bars or messages on standard error.
-    #[arg(long, short)]
-    pub quiet: bool,
-    /// Also write the trajectory pictures as SVG beside their PNG.
-    #[arg(long)]
-    pub svg: bool,
+    #[command(flatten)]
+    pub output: OutputArgs,
     /// Memory the run may use, such as `8G` (default: 90 % of the available memory).
     #[arg(long, value_name = "SIZE", value_parser = crate::memory::parse_size_arg)]
     pub memory_limit: Option<u128>,
@@ -116,12 +107,10 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     let seed = args.seed.unwrap_or(scenario.seed);
     let scenario = scenario.with_seed(seed);
     check_memory(&scenario, args.memory_limit)?;
-    let progress = Progress::new(args.quiet || args.json);
+    let progress = Progress::new(args.output.quiet || args.output.json);
     let out = OutDir::new(
-        args.out
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("out/simulate")),
-        args.svg,
+        args.output.out_dir("out/simulate"),
+        args.output.svg,
     );
     out.begin("simulate")?;
     // The animation is drawn from the trajectories: the runs keep no frames.
@@ -141,7 +130,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     });
     out.write_json("result.json", &obj)?;
     out.commit()?;
-    if args.json {
+    if args.output.json {
         print_json(&obj);
         return Ok(());
     }

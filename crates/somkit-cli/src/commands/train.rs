@@ -269,9 +269,9 @@ impl TrainPlan {
             lr,
             sigma,
             init: Init::Pca,
-            distance: distance(args.distance),
+            distance: args.distance,
             image: None,
-            out: OutDir::new(args.common.out_dir("out/train"), args.common.svg),
+            out: OutDir::new(args.common.out_dir("out/train"), args.common.output.svg),
             measure: if args.no_history {
                 Measure::Ends
             } else {
@@ -282,9 +282,8 @@ impl TrainPlan {
             resume: args.resume,
             memory_limit: args.memory_limit,
             seed: args.common.seed,
-            json: args.common.json,
-            quiet: args.common.quiet,
-            names,
+            json: args.common.output.json,
+            quiet: args.common.output.quiet,
         };
         // Everything that does not depend on the data is checked now.
         plan.check_without_data()?;

@@ -45,7 +45,7 @@ pub fn codebook(
     let len = grid.len() * local.dim();
     match init {
         Init::Uniform => {
-            let (lo, hi) = bounding_box(local);
+            let (lo, hi) = local.bounds();
             let (lo, hi) = (comm.min_f32(&lo), comm.max_f32(&hi));
             let computed = if comm.is_root() {
                 uniform(grid, &lo, &hi, seed)
@@ -80,21 +80,6 @@ fn uniform(grid: Grid, lo: &[f32], hi: &[f32], seed: u64) -> Result<Vec<f32>> {
         .context("cannot initialise the map")?
         .codebook()
         .to_vec())
-}
-
-fn bounding_box(data: &Samples) -> (Vec<f32>, Vec<f32>) {
-    let dim = data.dim();
-    let mut lo = vec![f32::INFINITY; dim];
-    let mut hi = vec![f32::NEG_INFINITY; dim];
-    for x in data.values().chunks_exact(dim) {
-        for c in 0..dim {
-            if !x[c].is_nan() {
-                lo[c] = lo[c].min(x[c]);
-                hi[c] = hi[c].max(x[c]);
-            }
-        }
-    }
-    (lo, hi)
 }
 
 /// The `samples` initialisation: the library's draw of rows among all `layout.rows`.

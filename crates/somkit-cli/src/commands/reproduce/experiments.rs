@@ -22,9 +22,9 @@ use crate::progress::Progress;
 /// One row of Table 1.1.
 #[derive(Debug, Clone, Serialize)]
 pub struct CountRow {
-    /// Targets.
+    /// Number of targets M.
     pub m: usize,
-    /// Robots.
+    /// Number of robots K.
     pub k: usize,
     /// The report's count (`None` for rows it does not have).
     pub report_count: Option<u128>,
@@ -273,49 +273,9 @@ fn permutations(n: usize) -> Vec<Vec<usize>> {
     out
 }
 
-/// One method's figures over many instances (see [`MethodSummary`]).
-#[derive(Debug, Clone, Serialize)]
-pub struct MethodRow {
-    pub name: String,
-    /// Mean straight-line cost.
-    pub mean_cost: f64,
-    /// Mean relative gap to the optimum.
-    pub mean_gap: f64,
-    /// Worst relative gap.
-    pub worst_gap: f64,
-    /// Share of instances solved optimally.
-    pub share_optimal: f64,
-    /// Share of instances whose final assignment is feasible.
-    pub feasible: f64,
-    /// Share feasible by the dynamics alone.
-    pub feasible_by_dynamics: f64,
-    /// Share where sending every robot to its nearest target is feasible.
-    pub nearest_feasible: f64,
-    pub mean_epochs: f64,
-    /// Mean seconds per instance.
-    pub mean_seconds: f64,
-}
-
-impl From<&MethodSummary> for MethodRow {
-    fn from(m: &MethodSummary) -> Self {
-        MethodRow {
-            name: m.name.clone(),
-            mean_cost: m.mean_cost,
-            mean_gap: m.mean_gap,
-            worst_gap: m.worst_gap,
-            share_optimal: m.share_optimal,
-            feasible: m.feasible,
-            feasible_by_dynamics: m.feasible_by_dynamics,
-            nearest_feasible: m.nearest_feasible,
-            mean_epochs: m.mean_epochs,
-            mean_seconds: m.mean_seconds,
-        }
-    }
-}
-
 /// Both SOM presets against the optimum and a random arrangement over the plan's random
 /// `n` × `n` instances.
-pub fn comparison(plan: &ReproducePlan, n: usize) -> Result<Vec<MethodRow>> {
+pub fn comparison(plan: &ReproducePlan, n: usize) -> Result<Vec<MethodSummary>> {
     let mut cfg = ComparisonConfig::new(n, n, plan.instances, plan.seed.wrapping_mul(1000));
     cfg.side = plan.side;
     cfg.soms = vec![
@@ -328,11 +288,7 @@ pub fn comparison(plan: &ReproducePlan, n: usize) -> Result<Vec<MethodRow>> {
             KNeuronParams::report_preset().with_seed(plan.seed),
         ),
     ];
-    Ok(run_comparison(&cfg)?
-        .methods
-        .iter()
-        .map(MethodRow::from)
-        .collect())
+    Ok(run_comparison(&cfg)?.methods)
 }
 
 #[cfg(test)]

@@ -23,6 +23,7 @@ use anyhow::Result;
 use clap::Args;
 use serde::Serialize;
 use somkit_soccer::ShotFrame;
+use somkit_assign::compare::MethodSummary;
 
 use crate::args::{Common, DataArgs};
 use crate::datasets::DataDir;
@@ -32,7 +33,7 @@ use crate::experiments::forage::ForageReproduction;
 use crate::experiments::shooting::{ShootPlan, ShootResult};
 use crate::output::{print_json, OutDir};
 use crate::progress::Progress;
-use experiments::{Case, CountRow, MethodRow};
+use experiments::{Case, CountRow};
 
 /// Flags of `somkit reproduce`.
 #[derive(Args, Debug, Clone)]
@@ -125,9 +126,9 @@ pub struct ReproduceResult {
     pub case3: Case,
     pub case7: Case,
     /// SOM against the optimum over random 3 × 3 instances.
-    pub comparison3: Vec<MethodRow>,
+    pub comparison3: Vec<MethodSummary>,
     /// SOM against the optimum over random 7 × 7 instances.
-    pub comparison7: Vec<MethodRow>,
+    pub comparison7: Vec<MethodSummary>,
     /// Ni & Yang's foraging experiments.
     pub forage: ForageReproduction,
     /// Yang et al.'s shooting experiment, one run per frame.
@@ -143,8 +144,8 @@ pub struct ReproduceResult {
 pub fn run(args: ReproduceArgs) -> Result<()> {
     let plan = ReproducePlan::new(args.quick, args.common.seed)?;
     let data = DataDir::locate(args.data.data_dir.as_deref())?;
-    let progress = Progress::new(args.common.quiet);
-    let out = OutDir::new(args.common.out_dir("out/report"), args.common.svg);
+    let progress = Progress::new(args.common.output.quiet);
+    let out = OutDir::new(args.common.out_dir("out/report"), args.common.output.svg);
     out.begin("reproduce")?;
     let total = Instant::now();
     let result = runner::reproduce(&plan, &data, &out, &progress)?;
@@ -152,7 +153,7 @@ pub fn run(args: ReproduceArgs) -> Result<()> {
     out.write_json("reproduce.json", &result)?;
     out.write("REPORT.md", md.as_bytes())?;
     out.commit()?;
-    if args.common.json {
+    if args.common.output.json {
         print_json(&serde_json::json!({
             "report": out.path("REPORT.md"),
             "seconds": total.elapsed().as_secs_f64(),

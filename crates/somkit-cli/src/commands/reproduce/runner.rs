@@ -6,8 +6,9 @@
 use std::time::Instant;
 
 use anyhow::Result;
+use somkit_assign::compare::MethodSummary;
 
-use super::experiments::{case, comparison, count_table, Case, CountRow, MethodRow};
+use super::experiments::{case, comparison, count_table, Case, CountRow};
 use super::markdown::folder;
 use super::published::{CASE3, CASE7};
 use super::{ReproducePlan, ReproduceResult};
@@ -137,7 +138,7 @@ fn case_part(plan: &ReproducePlan, out: &OutDir, progress: &Progress) -> Result<
 fn comparison_part(
     plan: &ReproducePlan,
     progress: &Progress,
-) -> Result<(Vec<MethodRow>, Vec<MethodRow>)> {
+) -> Result<(Vec<MethodSummary>, Vec<MethodSummary>)> {
     progress.note(format!(
         "SOM against the optimum on {} random instances per size",
         plan.instances

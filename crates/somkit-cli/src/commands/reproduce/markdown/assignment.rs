@@ -1,10 +1,11 @@
 //! The sections on task assignment: the report's 3 × 3 and 7 × 7 cases, and the SOM over
 //! many random instances.
 
+use somkit_assign::compare::MethodSummary;
 use somkit_assign::stats;
 
 use super::{minus, pct};
-use crate::commands::reproduce::experiments::{Case, MethodRow};
+use crate::commands::reproduce::experiments::Case;
 use crate::commands::reproduce::published::{CASE3, CASE7};
 use crate::commands::reproduce::ReproduceResult;
 use crate::markdown::Markdown;
@@ -255,7 +256,7 @@ fn case7_ranks(t: &mut Table, c: &Case) {
     ]);
 }
 
-fn comparison_table(methods: &[MethodRow]) -> Table {
+fn comparison_table(methods: &[MethodSummary]) -> Table {
     let mut t = Table::new([
         "method",
         "mean cost",
