@@ -6,7 +6,7 @@
 //! the workspace's `data/scenarios`).
 use std::path::PathBuf;
 
-use somkit_assign::simulate::{compare, Comparison, Scenario, Status};
+use somkit_assign::simulate::{compare, Scenario, ScenarioComparison, Status};
 
 fn mean(v: &[f64]) -> Option<f64> {
     (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
@@ -38,7 +38,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     for file in files {
         let scenario = Scenario::from_json(&std::fs::read_to_string(&file)?)?;
-        let runs: Vec<Comparison> = (1..=seeds)
+        let runs: Vec<ScenarioComparison> = (1..=seeds)
             .map(|seed| compare(&scenario, seed).map(|(_, c)| c))
             .collect::<Result<_, _>>()?;
         for p in 0..runs[0].runs.len() {

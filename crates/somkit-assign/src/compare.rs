@@ -33,7 +33,7 @@ pub struct ComparisonConfig {
     /// Layout of the generated instances.
     pub layout: Layout,
     /// Side of the square the instances are drawn in (default 1, the papers' workspace;
-    /// the report's 3 × 3 case used an 8 × 8 plane).
+    /// the course report's 3 × 3 case, see the workspace README, used an 8 × 8 plane).
     pub side: f64,
     /// The SOM settings to compare, each with a name for the table.
     pub soms: Vec<(String, KNeuronParams)>,
@@ -42,8 +42,8 @@ pub struct ComparisonConfig {
 }
 
 impl ComparisonConfig {
-    /// `instances` uniform K × M instances from `seed`, comparing the default SOM and the
-    /// report's preset.
+    /// `instances` uniform K × M instances from `seed`, comparing the default SOM and
+    /// [`KNeuronParams::report_preset`].
     pub fn new(robots: usize, targets: usize, instances: usize, seed: u64) -> Self {
         ComparisonConfig {
             robots,

@@ -68,7 +68,8 @@ pub fn hoeffding(inst: &Instance) -> Result<(f64, f64)> {
 /// z-score (x − μ)/σ.
 ///
 /// ```
-/// // The report's 7 x 7 case: SOM cost 14.58, mean 26.84, standard deviation 5.172.
+/// // A SOM cost of 14.58 against arrangements of mean 26.84 and standard deviation 5.172
+/// // (the 7 × 7 case of the course report, see the workspace README).
 /// let z = somkit_assign::stats::z_score(14.58, 26.84, 5.172);
 /// assert!((z - (-2.37)).abs() < 0.005);
 /// ```

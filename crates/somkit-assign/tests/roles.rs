@@ -8,7 +8,7 @@ use somkit_assign::roles::{
     Qualification, RobotRows, RoleInstance, RoleMethod, RolePlanner, RoleRobot, RoleSom, RoleTask,
     SomMask, StageScope, TaskValue, TravelCost, Unqualified,
 };
-use somkit_assign::simulate::{run, Event, Mode, RunOptions, Scenario};
+use somkit_assign::simulate::{run, Event, RegimeChoice, RunOptions, Scenario};
 use somkit_assign::som::KNeuronParams;
 use somkit_assign::{AssignError, Point};
 
@@ -438,7 +438,7 @@ fn soccer_scenario(events: Vec<Event>) -> (Scenario, RoleInstance) {
         speed: 0.02,
         max_steps: 1000,
         seed: 0,
-        mode: Mode::Assignment,
+        mode: RegimeChoice::Assignment,
         bounds: None,
         events,
     };

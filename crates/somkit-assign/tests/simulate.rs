@@ -5,7 +5,7 @@ use rand::Rng;
 use somkit_assign::plan::{Problem, Regime};
 use somkit_assign::routing::{self, Objective};
 use somkit_assign::simulate::{
-    compare, run, standard_planners, BaselinePlanner, Event, Mode, RunOptions, Scenario,
+    compare, run, standard_planners, BaselinePlanner, Event, RegimeChoice, RunOptions, Scenario,
     SimulationResult, SomPlanner, Status,
 };
 use somkit_assign::som::KmNeuronParams;
@@ -192,7 +192,7 @@ fn the_impossible_scenario_names_the_target_that_falls_short() {
     }
     // In assignment mode the total demand falls short.
     let mut a = s.clone();
-    a.mode = Mode::Assignment;
+    a.mode = RegimeChoice::Assignment;
     let r = run(
         &a,
         &mut BaselinePlanner::new(Objective::TotalLength),
@@ -294,7 +294,7 @@ fn moving_targets_stay_in_bounds_and_paths_end_at_their_last_waypoint() {
     s.robots = vec![Point::new(-50.0, -50.0)];
     s.demands = None;
     s.speed = 1e-3;
-    s.mode = Mode::Routing;
+    s.mode = RegimeChoice::Routing;
     let r = run(
         &s,
         &mut BaselinePlanner::new(Objective::TotalLength),
@@ -343,7 +343,7 @@ fn new_targets_are_served_after_they_appear() {
 #[test]
 fn forced_routing_lets_one_robot_serve_several_targets() {
     let mut s = load("demands");
-    s.mode = Mode::Routing;
+    s.mode = RegimeChoice::Routing;
     s.robots.truncate(3);
     let r = run(
         &s,
@@ -388,7 +388,12 @@ fn random_scenario(seed: u64) -> Scenario {
             demand: 1,
         });
     }
-    let mode = [Mode::Auto, Mode::Auto, Mode::Assignment, Mode::Routing][r.random_range(0..4)];
+    let mode = [
+        RegimeChoice::Auto,
+        RegimeChoice::Auto,
+        RegimeChoice::Assignment,
+        RegimeChoice::Routing,
+    ][r.random_range(0..4)];
     Scenario {
         name: format!("random {seed}"),
         description: String::new(),
@@ -421,7 +426,7 @@ proptest! {
             // With no breakdown and total demand the robots can carry, it completes.
             let broken = s.events.iter().any(|e| matches!(e, Event::Breakdown { robots, .. } if !robots.is_empty()));
             let fits = match s.mode {
-                Mode::Assignment => s.total_targets() == s.targets.len()
+                RegimeChoice::Assignment => s.total_targets() == s.targets.len()
                     && s.demands.as_ref().unwrap().iter().sum::<usize>() <= s.robots.len(),
                 _ => true,
             };

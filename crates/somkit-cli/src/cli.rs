@@ -4,7 +4,7 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 use crate::commands::{
-    assign, classify, colors, digits, enumerate, forage, map, reproduce, roles, route, shoot,
+    assign, classify, colours, digits, enumerate, forage, map, reproduce, roles, route, shoot,
     simulate, train,
 };
 use crate::distributed;
@@ -27,7 +27,8 @@ pub enum Command {
     /// Label samples with a labelled model (majority vote of the best-matching unit).
     Classify(classify::ClassifyArgs),
     /// The report's colour experiments: 5 greys, 16 colours, learning rate against convergence.
-    Colors(colors::ColorsArgs),
+    #[command(name = "colors", alias = "colours")]
+    Colours(colours::ColoursArgs),
     /// The report's MNIST experiment: feature map, loss per learning-rate schedule, accuracy.
     Digits(digits::DigitsArgs),
     /// Assign robots to targets with the SOM, exactly, or at random, and draw the result.
@@ -58,7 +59,7 @@ impl Command {
             Command::Train(a) => train::run(a),
             Command::Map(a) => map::run(a),
             Command::Classify(a) => classify::run(a),
-            Command::Colors(a) => colors::run(a),
+            Command::Colours(a) => colours::run(a),
             Command::Digits(a) => digits::run(a),
             Command::Assign(a) => assign::run(a),
             Command::Enumerate(a) => enumerate::run(a),

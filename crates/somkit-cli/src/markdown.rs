@@ -58,7 +58,7 @@ impl Markdown {
         self
     }
 
-    /// The document.
+    /// The Markdown written so far.
     pub fn finish(&self) -> &str {
         &self.text
     }

@@ -3,7 +3,7 @@
 use anyhow::Result;
 use somkit::{Samples, Som};
 use somkit_viz::{
-    draw_codebook_mosaic, draw_colour_map, draw_component_planes, draw_heat_map, Colormap,
+    draw_codebook_mosaic, draw_colour_map, draw_component_planes, draw_heat_map, Colourmap,
     HeatMapOptions, MapOptions, MosaicOptions, PlanesOptions, UnitLabel,
 };
 
@@ -104,7 +104,7 @@ pub fn u_matrix(out: &OutDir, stem: &str, som: &Som, title: &str) -> Result<Stri
     let options = HeatMapOptions {
         title: title.into(),
         bar_label: "mean distance to grid neighbours".into(),
-        colormap: Colormap::Magma,
+        colourmap: Colourmap::Magma,
         size: heat_size(som),
         ..HeatMapOptions::default()
     };

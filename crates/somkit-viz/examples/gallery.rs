@@ -268,7 +268,7 @@ fn main() -> Result<()> {
                 title: "Hit map (samples per unit)".into(),
                 bar_label: "hits".into(),
                 annotate: true,
-                colormap: Colormap::Magma,
+                colourmap: Colourmap::Magma,
                 outline: true,
                 ..HeatMapOptions::default()
             },

@@ -6,7 +6,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::FontTransform;
 
-use crate::colormap::Colormap;
+use crate::colourmap::Colourmap;
 use crate::error::Result;
 use crate::layout::inset;
 use crate::palette::INK;
@@ -102,7 +102,7 @@ impl BarLayout {
     pub fn draw<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
-        colormap: Colormap,
+        colourmap: Colourmap,
         (lo, hi): (f64, f64),
     ) -> Result<()> {
         let (lo, hi) = if hi > lo {
@@ -118,7 +118,7 @@ impl BarLayout {
         for i in 0..steps {
             let y1 = bottom - (bar_h * i as f64 / steps as f64).round() as i32;
             let y0 = bottom - (bar_h * (i + 1) as f64 / steps as f64).round() as i32;
-            let c = colormap.rgb((i as f64 + 0.5) / steps as f64);
+            let c = colourmap.rgb((i as f64 + 0.5) / steps as f64);
             area.draw(&Rectangle::new(
                 [(0, y0), (g, y1 + 1)],
                 RGBColor(c[0], c[1], c[2]).filled(),

@@ -6,8 +6,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use somkit::Grid;
 
-use crate::colormap::{Colormap, Normaliser};
 use crate::colour_bar::{level_with, BarLayout};
+use crate::colourmap::{Colourmap, Normaliser};
 use crate::error::{Result, VizError};
 use crate::grid_cells::CellLayout;
 use crate::layout::{inset_all, split_h};
@@ -26,7 +26,7 @@ pub struct HeatMapOptions {
     /// Picture size in pixels (width, height).
     pub size: (u32, u32),
     /// Colour map from low to high values.
-    pub colormap: Colormap,
+    pub colourmap: Colourmap,
     /// Fixed value range of the colours; `None` uses the range of the finite values.
     pub range: Option<(f64, f64)>,
     /// Write each unit's value in its cell (for instance hit counts); skipped when the
@@ -43,7 +43,7 @@ impl Default for HeatMapOptions {
         HeatMapOptions {
             title: String::new(),
             size: (880, 760),
-            colormap: Colormap::Viridis,
+            colourmap: Colourmap::Viridis,
             range: None,
             annotate: false,
             bar_label: String::new(),
@@ -117,12 +117,12 @@ impl Scene for HeatScene<'_> {
             self.grid,
             &self.values,
             self.norm,
-            o.colormap,
+            o.colourmap,
             o.annotate,
             o.outline,
         )?;
         let bar_area = level_with(&bar_area, layout.bounds, gap);
-        bar.draw(&bar_area, o.colormap, range)
+        bar.draw(&bar_area, o.colourmap, range)
     }
 }
 
@@ -132,7 +132,7 @@ pub(crate) fn draw_heat_panel<DB: DrawingBackend>(
     grid: &Grid,
     values: &[f64],
     norm: Normaliser,
-    colormap: Colormap,
+    colourmap: Colourmap,
     annotate: bool,
     outline: bool,
 ) -> Result<CellLayout> {
@@ -141,7 +141,7 @@ pub(crate) fn draw_heat_panel<DB: DrawingBackend>(
         .iter()
         .map(|&v| {
             if v.is_finite() {
-                colormap.rgb(norm.unit(v))
+                colourmap.rgb(norm.unit(v))
             } else {
                 [MISSING.0, MISSING.1, MISSING.2]
             }

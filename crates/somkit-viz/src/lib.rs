@@ -46,8 +46,8 @@
 
 mod assignment;
 mod axes;
-mod colormap;
 mod colour_bar;
+mod colourmap;
 mod curves;
 mod error;
 mod field;
@@ -72,7 +72,7 @@ mod validate;
 
 pub use assignment::{draw_assignment, AssignmentOptions};
 pub use axes::{Corner, COORD_LIMIT};
-pub use colormap::Colormap;
+pub use colourmap::Colourmap;
 pub use curves::{draw_curves, CurveOptions, Series};
 pub use error::{Result, VizError};
 pub use field::{

@@ -7,7 +7,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use somkit::{Grid, Topology};
 
-use crate::colormap::{Colormap, Normaliser};
+use crate::colourmap::{Colourmap, Normaliser};
 use crate::error::Result;
 use crate::layout::inset_all;
 use crate::output::{render, Scene};
@@ -23,7 +23,7 @@ pub struct MosaicOptions {
     /// Picture size in pixels (width, height).
     pub size: (u32, u32),
     /// Colour map from the smallest to the largest weight (black to white by default).
-    pub colormap: Colormap,
+    pub colourmap: Colourmap,
 }
 
 impl Default for MosaicOptions {
@@ -31,7 +31,7 @@ impl Default for MosaicOptions {
         MosaicOptions {
             title: String::new(),
             size: (900, 900),
-            colormap: Colormap::Grey,
+            colourmap: Colourmap::Grey,
         }
     }
 }
@@ -122,7 +122,7 @@ impl Scene for MosaicScene<'_> {
         ))?;
         let lut: Vec<RGBColor> = (0..=255u8)
             .map(|b| {
-                let c = o.colormap.rgb(f64::from(b) / 255.0);
+                let c = o.colourmap.rgb(f64::from(b) / 255.0);
                 RGBColor(c[0], c[1], c[2])
             })
             .collect();

@@ -7,8 +7,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use somkit::Grid;
 
-use crate::colormap::{Colormap, Normaliser};
 use crate::colour_bar::{level_with, BarLayout};
+use crate::colourmap::{Colourmap, Normaliser};
 use crate::error::{Result, VizError};
 use crate::grid_cells::CellLayout;
 use crate::heatmap::draw_heat_panel;
@@ -27,7 +27,7 @@ pub struct PlanesOptions {
     /// Picture size in pixels; `None` gives each plane about 300 pixels.
     pub size: Option<(u32, u32)>,
     /// Colour map from low to high values.
-    pub colormap: Colormap,
+    pub colourmap: Colourmap,
     /// The features to draw, in order; empty draws the first `max_planes`.
     pub features: Vec<usize>,
     /// How many planes to draw at most.
@@ -41,7 +41,7 @@ impl Default for PlanesOptions {
         PlanesOptions {
             title: String::new(),
             size: None,
-            colormap: Colormap::Viridis,
+            colourmap: Colourmap::Viridis,
             features: Vec::new(),
             max_planes: 16,
             columns: None,
@@ -196,13 +196,13 @@ impl PlanesScene<'_> {
             self.grid,
             &plane.values,
             shown,
-            self.options.colormap,
+            self.options.colourmap,
             false,
             false,
         )?;
         if let (Some(norm), Some(bar)) = (norm, bar) {
             let bar_area = level_with(&bar_area, layout.bounds, 6);
-            bar.draw(&bar_area, self.options.colormap, norm.axis_range())?;
+            bar.draw(&bar_area, self.options.colourmap, norm.axis_range())?;
         }
         Ok(())
     }

@@ -124,7 +124,7 @@ fn heat_maps_including_constant_and_missing_values() {
     let constant = vec![7u64; grid.len()];
     let hits = HeatMapOptions {
         annotate: true,
-        colormap: Colormap::Magma,
+        colourmap: Colourmap::Magma,
         size: (300, 260),
         ..HeatMapOptions::default()
     };
@@ -205,7 +205,7 @@ fn mosaic_normalises_globally() {
     let titled = MosaicOptions {
         title: "codebook".into(),
         size: (160, 160),
-        colormap: Colormap::GreyReversed,
+        colourmap: Colourmap::GreyReversed,
     };
     check_both(&s, "hex-mosaic", (160, 160), |p| {
         draw_codebook_mosaic(p, &hex, &blobs, (4, 4), &titled)

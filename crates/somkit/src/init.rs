@@ -28,7 +28,7 @@ use crate::som::{Som, DEFAULT_MEMORY_LIMIT};
 /// How to fill the codebook before training.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum Init {
-    /// Every component of every unit set to one value (the report starts at 0.5).
+    /// Every component of every unit set to one value (0.5 is mid-grey for colour data).
     Constant(f32),
     /// Every unit set to the same vector.
     ConstantVector(Vec<f32>),

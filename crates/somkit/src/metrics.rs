@@ -1,5 +1,5 @@
-//! How good a map is: quantization error, topographic error, distortion and the report's
-//! loss.
+//! How good a map is: quantization error, topographic error, distortion and the loss
+//! √Σᵢ‖xᵢ − w_bmu(i)‖².
 //!
 //! ```
 //! use somkit::{Grid, Samples, Som};
@@ -29,7 +29,7 @@ pub struct Quality {
     /// Share of samples whose best and second-best units are not grid neighbours
     /// (8-neighbourhood on rectangular grids, 6 on hexagonal, wrapping on toroidal grids).
     pub topographic_error: f64,
-    /// The report's loss: the euclidean norm of all residuals, √Σᵢ‖xᵢ − w_bmu(i)‖².
+    /// The loss: the euclidean norm of all residuals, √Σᵢ‖xᵢ − w_bmu(i)‖².
     pub loss: f64,
 }
 

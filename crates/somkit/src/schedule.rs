@@ -5,7 +5,7 @@
 //!
 //! ```
 //! use somkit::Schedule;
-//! // The report's learning rate: 0.3 · (1 − t/T).
+//! // A learning rate falling linearly to zero: 0.3 · (1 − t/T).
 //! let lr = Schedule::linear(0.3, 0.0);
 //! assert_eq!(lr.value(0, 100), 0.3);
 //! assert!((lr.value(50, 100) - 0.15).abs() < 1e-12);

@@ -45,7 +45,7 @@ pub fn factorial(n: usize) -> Option<u128> {
 ///
 /// ```
 /// use somkit_assign::enumerate::arrangement_count;
-/// // The report's Table 1.1: M = 2 and K = 2, 4, 8, 16, 20.
+/// // M = 2 and K = 2, 4, 8, 16, 20 (Table 1.1 of the course report, see the workspace README).
 /// let counts: Vec<u128> = [2, 4, 8, 16, 20].iter().map(|&k| arrangement_count(k, 2).unwrap()).collect();
 /// assert_eq!(counts, vec![2, 14, 254, 65534, 1048574]);
 /// assert_eq!(arrangement_count(12, 12), Some(479_001_600));

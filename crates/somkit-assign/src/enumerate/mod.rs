@@ -490,7 +490,7 @@ fn reconstruct(plan: &Plan, table: &HeapTable, at: Position) -> Assignment {
 }
 
 /// Every arrangement's cost, in a vector — for spaces small enough to keep (a normality
-/// test or QQ plot over the whole space, as for the report's 7 × 7 case). The
+/// test or QQ plot over the whole space of a 7 × 7 instance). The
 /// [`enumerate`] pass itself never materialises anything; this refuses, before starting,
 /// when there are more than `limit` arrangements.
 ///

@@ -66,7 +66,7 @@ pub struct Gap {
 
 /// One scenario run by the SOM and by each baseline.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Comparison {
+pub struct ScenarioComparison {
     /// The scenario's name.
     pub scenario: String,
     /// The seed used (random walks and the SOM).
@@ -113,7 +113,7 @@ pub fn standard_planners(seed: u64) -> Result<Vec<Box<dyn Planner>>> {
 /// assert!(c.gaps[0].total_distance.unwrap() >= -1e-9); // the exact re-solve is optimal here
 /// # Ok::<(), somkit_assign::AssignError>(())
 /// ```
-pub fn compare(scenario: &Scenario, seed: u64) -> Result<(Vec<SimulationResult>, Comparison)> {
+pub fn compare(scenario: &Scenario, seed: u64) -> Result<(Vec<SimulationResult>, ScenarioComparison)> {
     compare_with(scenario, seed, &RunOptions::default())
 }
 
@@ -123,7 +123,7 @@ pub fn compare_with(
     scenario: &Scenario,
     seed: u64,
     options: &RunOptions,
-) -> Result<(Vec<SimulationResult>, Comparison)> {
+) -> Result<(Vec<SimulationResult>, ScenarioComparison)> {
     let scenario = scenario.clone().with_seed(seed);
     let mut results = Vec::new();
     for mut p in standard_planners(seed)? {
@@ -146,7 +146,7 @@ pub fn compare_with(
         .collect();
     Ok((
         results,
-        Comparison {
+        ScenarioComparison {
             scenario: scenario.name.clone(),
             seed,
             runs,

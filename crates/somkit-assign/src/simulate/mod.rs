@@ -17,7 +17,7 @@
 //!
 //! A target j is done once n_j distinct robots have visited it; a visit, once made,
 //! counts (also when the robot breaks down later). Who may be planned for depends on the
-//! regime (see [`Mode`]): in the assignment regime only robots that have not visited any
+//! regime (see [`RegimeChoice`]): in the assignment regime only robots that have not visited any
 //! target yet, one target each; in the routing regime every working robot, each barred from
 //! the targets it already visited. When the working robots cannot meet what is left, the
 //! run stops with [`Status::Infeasible`] and says which target falls short, and by how
@@ -42,10 +42,10 @@ mod planners;
 mod scenario;
 
 pub use compare::{
-    compare, compare_with, relative_gap, standard_planners, Comparison, Gap, RunSummary,
+    compare, compare_with, relative_gap, standard_planners, Gap, RunSummary, ScenarioComparison,
 };
 pub use planners::{BaselinePlanner, SomPlanner};
-pub use scenario::{Bounds, Event, Mode, Scenario};
+pub use scenario::{Bounds, Event, RegimeChoice, Scenario};
 
 use std::f64::consts::TAU;
 
@@ -484,7 +484,7 @@ impl World {
         changed
     }
 
-    fn replan(&mut self, mode: Mode, planner: &mut dyn Planner) -> Result<Replan> {
+    fn replan(&mut self, mode: RegimeChoice, planner: &mut dyn Planner) -> Result<Replan> {
         let open: Vec<usize> = (0..self.tpos.len()).filter(|&j| self.is_open(j)).collect();
         for (k, r) in self.routes.iter_mut().enumerate() {
             if !self.broken[k] {
@@ -506,9 +506,9 @@ impl World {
             .filter(|&k| !self.served_any[k])
             .collect();
         let regime = match mode {
-            Mode::Assignment => Regime::Assignment,
-            Mode::Routing => Regime::Routing,
-            Mode::Auto => Regime::for_counts(free.len(), total as u128),
+            RegimeChoice::Assignment => Regime::Assignment,
+            RegimeChoice::Routing => Regime::Routing,
+            RegimeChoice::Auto => Regime::for_counts(free.len(), total as u128),
         };
         let robots = match regime {
             Regime::Assignment => {

@@ -50,7 +50,7 @@ use crate::point::{check_points, Point};
 /// Whether robots take one target each, may serve several, or whichever fits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Mode {
+pub enum RegimeChoice {
     /// At every plan: the assignment regime when the robots that have not served yet cover
     /// the remaining demand one target each, the routing regime otherwise (default).
     #[default]
@@ -214,7 +214,7 @@ pub struct Scenario {
     pub seed: u64,
     /// Assignment, routing, or automatic (default).
     #[serde(default)]
-    pub mode: Mode,
+    pub mode: RegimeChoice,
     /// Box random walks are reflected into.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bounds: Option<Bounds>,

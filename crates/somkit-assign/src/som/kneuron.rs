@@ -111,10 +111,11 @@ impl Default for KNeuronParams {
 }
 
 impl KNeuronParams {
-    /// The setting of the report's code, so its results can be compared: β = 0.5,
-    /// α = 0.05, G0 = 10, r = 0.4, a fixed 8 epochs, no snapping (η = 0), raw coordinates.
-    /// Its neighbourhood uses the papers' G(t)² (the report's formula drops the square), and
-    /// the outcome is completed to a feasible one like every other run.
+    /// The setting of the code of the course report (see the workspace README), so that its
+    /// results can be compared: β = 0.5, α = 0.05, G0 = 10, r = 0.4, a fixed 8 epochs, no
+    /// snapping (η = 0), raw coordinates. Its neighbourhood uses the papers' G(t)² (the
+    /// report's formula drops the square), and the outcome is completed to a feasible one
+    /// like every other run.
     pub fn report_preset() -> Self {
         KNeuronParams {
             beta: 0.5,

@@ -59,8 +59,7 @@ pub struct SomOutcome {
     /// completion did.
     pub completion: Option<Completion>,
     /// Whether sending every robot from where the dynamics stopped to its nearest target
-    /// would have been feasible (what a run without completion, like the report's code,
-    /// ends with).
+    /// would have been feasible (what a run without completion ends with).
     pub nearest_feasible: bool,
     /// Total length of the trajectories (polylines).
     pub travelled: f64,

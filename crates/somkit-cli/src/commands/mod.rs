@@ -3,7 +3,7 @@
 pub mod assign;
 pub mod assign_costs;
 pub mod classify;
-pub mod colors;
+pub mod colours;
 pub mod digits;
 pub mod enumerate;
 pub mod forage;

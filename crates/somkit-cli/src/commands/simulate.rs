@@ -9,7 +9,7 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::json;
 use somkit_assign::simulate::{
-    compare_with, Comparison, Event, RunOptions, Scenario, SimulationResult, Status,
+    compare_with, ScenarioComparison, Event, RunOptions, Scenario, SimulationResult, Status,
 };
 use somkit_assign::Point;
 use somkit_viz::{draw_assignment, AssignmentOptions};
@@ -172,7 +172,7 @@ fn write_runs(
 }
 
 /// One row per planner.
-fn runs_table(comparison: &Comparison) -> Table {
+fn runs_table(comparison: &ScenarioComparison) -> Table {
     let mut t = Table::new([
         "planner",
         "status",
@@ -199,7 +199,7 @@ fn runs_table(comparison: &Comparison) -> Table {
 }
 
 /// The SOM's gaps to each baseline.
-fn gaps_table(comparison: &Comparison) -> Table {
+fn gaps_table(comparison: &ScenarioComparison) -> Table {
     let mut g = Table::new([
         "SOM against",
         "gap: total distance",

@@ -122,9 +122,7 @@ pub fn beside_paper(result: &ExperimentResult, paper: &PaperTable) -> Table {
 /// One method's run of a scenario.
 #[derive(Debug, Clone, Serialize)]
 pub struct ScenarioRun {
-    /// The method.
     pub method: Method,
-    /// The run.
     pub result: RunResult,
 }
 

@@ -77,7 +77,7 @@ pub enum TimeUnit {
 /// Which measurements to record after every epoch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct Record {
-    /// Quantization error, topographic error and the report's loss.
+    /// Quantization error, topographic error and the loss √Σᵢ‖xᵢ − w_bmu(i)‖².
     pub quality: bool,
     /// The distortion (energy) at the epoch's σ.
     pub distortion: bool,

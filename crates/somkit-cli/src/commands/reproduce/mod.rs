@@ -55,7 +55,9 @@ pub struct ReproducePlan {
     /// The reduced setting.
     pub quick: bool,
     pub seed: u64,
-    pub colors: ColoursPlan,
+    // `colors` in `reproduce.json`, as the command is called.
+    #[serde(rename = "colors")]
+    pub colours: ColoursPlan,
     pub digits: DigitsPlan,
     /// Extra K = M rows of the arrangement table.
     pub square_sizes: Vec<usize>,
@@ -75,7 +77,7 @@ impl ReproducePlan {
         Ok(ReproducePlan {
             quick,
             seed,
-            colors: ColoursPlan::new(quick, None, seed)?,
+            colours: ColoursPlan::new(quick, None, seed)?,
             digits: DigitsPlan::new(quick, None, 10, seed)?,
             square_sizes: if quick {
                 vec![8, 9]
@@ -121,7 +123,8 @@ pub struct ReproduceResult {
     pub plan: ReproducePlan,
     /// Table 1.1 and beyond.
     pub table_1_1: Vec<CountRow>,
-    pub colors: ColoursResult,
+    #[serde(rename = "colors")]
+    pub colours: ColoursResult,
     pub digits: DigitsResult,
     pub case3: Case,
     pub case7: Case,

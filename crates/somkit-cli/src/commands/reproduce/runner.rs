@@ -39,7 +39,7 @@ pub fn reproduce(
     out: &OutDir,
     progress: &Progress,
 ) -> Result<ReproduceResult> {
-    let (((table, colors), digits), ((cases, comparisons), (forage, shooting))) = rayon::join(
+    let (((table, colours), digits), ((cases, comparisons), (forage, shooting))) = rayon::join(
         || {
             rayon::join(
                 || {
@@ -69,7 +69,7 @@ pub fn reproduce(
         },
     );
     let (table_1_1, t1) = table?;
-    let (colors, t2) = colors?;
+    let (colours, t2) = colours?;
     let (digits, t3) = digits?;
     let ((case3, case7), t4) = cases?;
     let ((comparison3, comparison7), t5) = comparisons?;
@@ -87,7 +87,7 @@ pub fn reproduce(
     Ok(ReproduceResult {
         plan: plan.clone(),
         table_1_1,
-        colors,
+        colours,
         digits,
         case3,
         case7,
@@ -112,7 +112,7 @@ fn colour_part(
     progress: &Progress,
 ) -> Result<ColoursResult> {
     progress.note("Colour experiments (Section 3.1, Figures 4.1 to 4.4)");
-    colours::experiment(&plan.colors, data, &out.sub("colors"), progress)
+    colours::experiment(&plan.colours, data, &out.sub("colors"), progress)
 }
 
 fn digit_part(

@@ -8,7 +8,7 @@ use crate::experiments::forage::{beside_paper, paper_table, summary_table, Forag
 use crate::markdown::Markdown;
 use crate::table::{num, Table};
 
-/// The section.
+/// The foraging section: Ni & Yang's Tables 2–4 and §5 beside the runs of `somkit-forage`.
 pub(super) fn section(md: &mut Markdown, f: &ForageReproduction) {
     md.heading(
         2,

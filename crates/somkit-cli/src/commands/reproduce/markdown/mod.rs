@@ -48,9 +48,9 @@ pub fn document(r: &ReproduceResult, total_seconds: f64) -> String {
         );
     }
     table_1_1(&mut md, r);
-    maps::greys(&mut md, &r.colors);
-    maps::sixteen(&mut md, &r.colors);
-    maps::rates(&mut md, &r.colors);
+    maps::greys(&mut md, &r.colours);
+    maps::sixteen(&mut md, &r.colours);
+    maps::rates(&mut md, &r.colours);
     maps::mnist(&mut md, &r.digits);
     assignment::case3(&mut md, &r.case3);
     assignment::case7(&mut md, &r.case7);

@@ -12,7 +12,7 @@ use crate::table::{num, Table};
 
 /// Flags of `somkit colors`.
 #[derive(Args, Debug, Clone)]
-pub struct ColorsArgs {
+pub struct ColoursArgs {
     /// A reduced setting (fewer epochs and seeds) that runs in a few seconds.
     #[arg(long)]
     pub quick: bool,
@@ -26,7 +26,7 @@ pub struct ColorsArgs {
 }
 
 /// Runs `somkit colors`.
-pub fn run(args: ColorsArgs) -> Result<()> {
+pub fn run(args: ColoursArgs) -> Result<()> {
     let plan = ColoursPlan::new(args.quick, args.seeds, args.common.seed)?;
     let data = DataDir::locate(args.data.data_dir.as_deref())?;
     let progress = Progress::new(args.common.output.quiet);

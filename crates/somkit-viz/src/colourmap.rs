@@ -6,7 +6,7 @@
 
 /// A sequential colour map.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Colormap {
+pub enum Colourmap {
     /// Dark blue through green to yellow (perceptually uniform; the default).
     #[default]
     Viridis,
@@ -59,14 +59,14 @@ const INFERNO: [[u8; 3]; 9] = [
 const GREY: [[u8; 3]; 2] = [[0, 0, 0], [255, 255, 255]];
 const GREY_REVERSED: [[u8; 3]; 2] = [[255, 255, 255], [0, 0, 0]];
 
-impl Colormap {
+impl Colourmap {
     fn anchors(self) -> &'static [[u8; 3]] {
         match self {
-            Colormap::Viridis => &VIRIDIS,
-            Colormap::Magma => &MAGMA,
-            Colormap::Inferno => &INFERNO,
-            Colormap::Grey => &GREY,
-            Colormap::GreyReversed => &GREY_REVERSED,
+            Colourmap::Viridis => &VIRIDIS,
+            Colourmap::Magma => &MAGMA,
+            Colourmap::Inferno => &INFERNO,
+            Colourmap::Grey => &GREY,
+            Colourmap::GreyReversed => &GREY_REVERSED,
         }
     }
 
@@ -137,12 +137,12 @@ mod tests {
 
     #[test]
     fn ends_are_the_anchor_colours() {
-        assert_eq!(Colormap::Viridis.rgb(0.0), VIRIDIS[0]);
-        assert_eq!(Colormap::Viridis.rgb(1.0), VIRIDIS[8]);
-        assert_eq!(Colormap::Viridis.rgb(2.0), VIRIDIS[8]);
-        assert_eq!(Colormap::Viridis.rgb(f64::NAN), VIRIDIS[0]);
-        assert_eq!(Colormap::Grey.rgb(0.5), [128, 128, 128]);
-        assert_eq!(Colormap::GreyReversed.rgb(0.0), [255, 255, 255]);
+        assert_eq!(Colourmap::Viridis.rgb(0.0), VIRIDIS[0]);
+        assert_eq!(Colourmap::Viridis.rgb(1.0), VIRIDIS[8]);
+        assert_eq!(Colourmap::Viridis.rgb(2.0), VIRIDIS[8]);
+        assert_eq!(Colourmap::Viridis.rgb(f64::NAN), VIRIDIS[0]);
+        assert_eq!(Colourmap::Grey.rgb(0.5), [128, 128, 128]);
+        assert_eq!(Colourmap::GreyReversed.rgb(0.0), [255, 255, 255]);
     }
 
     #[test]
@@ -150,7 +150,7 @@ mod tests {
         let lum = |c: [u8; 3]| 0.2126 * c[0] as f64 + 0.7152 * c[1] as f64 + 0.0722 * c[2] as f64;
         let mut last = -1.0;
         for i in 0..=100 {
-            let l = lum(Colormap::Viridis.rgb(i as f64 / 100.0));
+            let l = lum(Colourmap::Viridis.rgb(i as f64 / 100.0));
             assert!(l >= last - 0.5);
             last = l;
         }
