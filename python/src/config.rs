@@ -1,15 +1,13 @@
-//! Names and values from Python turned into the library's configuration types.
+//! Names and values from Python turned into the library's configuration types. The names
+//! are the library's own ([`somkit::Named`]).
 
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use somkit::{Init, Kernel, Mode, Neighbourhood, Order, TimeUnit, Topology, VectorDistance};
+use somkit::{
+    Init, InitMethod, Kernel, Mode, Named, Neighbourhood, Order, TimeUnit, Topology, VectorDistance,
+};
 
 use crate::schedule::PySchedule;
-
-/// Lower-case with `-` and spaces read as `_`, so "Mexican-Hat" and "mexican_hat" agree.
-fn normalise(name: &str) -> String {
-    name.trim().to_ascii_lowercase().replace(['-', ' '], "_")
-}
 
 fn unknown(what: &str, name: &str, allowed: &str) -> PyErr {
     PyValueError::new_err(format!(
@@ -17,64 +15,35 @@ fn unknown(what: &str, name: &str, allowed: &str) -> PyErr {
     ))
 }
 
+/// A choice of the library read by any of its names (case, `-`, `_` and spaces aside); an
+/// unknown name is a `ValueError` that lists the names.
+fn named<T: Named>(name: &str) -> PyResult<T> {
+    T::from_name(name).map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
 /// "rectangular" or "hexagonal".
 pub fn topology(name: &str) -> PyResult<Topology> {
-    match normalise(name).as_str() {
-        "rectangular" | "rect" => Ok(Topology::Rectangular),
-        "hexagonal" | "hex" => Ok(Topology::Hexagonal),
-        _ => Err(unknown("topology", name, "'rectangular', 'hexagonal'")),
-    }
+    named(name)
 }
 
 /// The name Python sees for a topology.
 pub fn topology_name(t: Topology) -> &'static str {
-    match t {
-        Topology::Rectangular => "rectangular",
-        Topology::Hexagonal => "hexagonal",
-    }
+    t.name()
 }
 
 /// "euclidean", "manhattan", "chebyshev" or "cosine".
 pub fn distance(name: &str) -> PyResult<VectorDistance> {
-    match normalise(name).as_str() {
-        "euclidean" => Ok(VectorDistance::Euclidean),
-        "manhattan" => Ok(VectorDistance::Manhattan),
-        "chebyshev" => Ok(VectorDistance::Chebyshev),
-        "cosine" => Ok(VectorDistance::Cosine),
-        _ => Err(unknown(
-            "distance",
-            name,
-            "'euclidean', 'manhattan', 'chebyshev', 'cosine'",
-        )),
-    }
+    named(name)
 }
 
 /// The name Python sees for a distance.
 pub fn distance_name(d: VectorDistance) -> &'static str {
-    match d {
-        VectorDistance::Euclidean => "euclidean",
-        VectorDistance::Manhattan => "manhattan",
-        VectorDistance::Chebyshev => "chebyshev",
-        VectorDistance::Cosine => "cosine",
-    }
+    d.name()
 }
 
 /// A kernel name with an optional cut-off in multiples of σ.
 pub fn neighbourhood(name: &str, cutoff: Option<f64>) -> PyResult<Neighbourhood> {
-    let kernel = match normalise(name).as_str() {
-        "gaussian" => Kernel::Gaussian,
-        "bubble" => Kernel::Bubble,
-        "mexican_hat" => Kernel::MexicanHat,
-        "triangle" => Kernel::Triangle,
-        _ => {
-            return Err(unknown(
-                "neighbourhood",
-                name,
-                "'gaussian', 'bubble', 'mexican_hat', 'triangle'",
-            ))
-        }
-    };
-    let h = Neighbourhood::new(kernel);
+    let h = Neighbourhood::new(named::<Kernel>(name)?);
     match cutoff {
         Some(c) => h.with_cutoff(c).map_err(crate::errors::som_error),
         None => Ok(h),
@@ -83,33 +52,17 @@ pub fn neighbourhood(name: &str, cutoff: Option<f64>) -> PyResult<Neighbourhood>
 
 /// "online" or "batch".
 pub fn mode(name: &str) -> PyResult<Mode> {
-    match normalise(name).as_str() {
-        "online" => Ok(Mode::Online),
-        "batch" => Ok(Mode::Batch),
-        _ => Err(unknown("training mode", name, "'online', 'batch'")),
-    }
+    named(name)
 }
 
 /// "shuffled" or "sequential".
 pub fn order(name: &str) -> PyResult<Order> {
-    match normalise(name).as_str() {
-        "shuffled" | "random" => Ok(Order::Shuffled),
-        "sequential" => Ok(Order::Sequential),
-        _ => Err(unknown(
-            "presentation order",
-            name,
-            "'shuffled', 'sequential'",
-        )),
-    }
+    named(name)
 }
 
 /// "iteration" or "epoch".
 pub fn time_unit(name: &str) -> PyResult<TimeUnit> {
-    match normalise(name).as_str() {
-        "iteration" | "iterations" => Ok(TimeUnit::Iteration),
-        "epoch" | "epochs" => Ok(TimeUnit::Epoch),
-        _ => Err(unknown("time unit", name, "'iteration', 'epoch'")),
-    }
+    named(name)
 }
 
 /// A schedule argument: a [`PySchedule`] or a number (a constant schedule).
@@ -130,10 +83,9 @@ pub fn schedule(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<somkit::Schedule
 /// a vector (every unit that vector).
 pub fn init(obj: &Bound<'_, PyAny>) -> PyResult<Init> {
     if let Ok(name) = obj.extract::<String>() {
-        return match normalise(&name).as_str() {
-            "pca" | "linear" => Ok(Init::Pca),
-            "uniform" | "random" => Ok(Init::Uniform),
-            "samples" | "sample" => Ok(Init::Samples),
+        // A constant initialisation is given by its value, not by name.
+        return match InitMethod::from_name(&name) {
+            Ok(method) if method != InitMethod::Constant => Ok(method.with_value(0.0)),
             _ => Err(unknown(
                 "initialisation",
                 &name,

@@ -3,8 +3,9 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, bail, Context, Result};
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, ValueEnum};
-use somkit::{MissingPolicy, Samples, Som, SomError};
+use somkit::{MissingPolicy, Named, Samples, Som, SomError};
 use somkit_assign::generate::Generator;
 use somkit_assign::som::KNeuronParams;
 use somkit_assign::Instance;
@@ -372,4 +373,14 @@ impl SomArgs {
         p.check().context("bad SOM parameters")?;
         Ok(p)
     }
+}
+
+/// The parser of a flag that names one of the library's choices: the possible values are
+/// the names the library gives ([`Named::names`]; the first of each listed, the others
+/// accepted as well).
+pub fn named<T: Named + Send + Sync>() -> impl TypedValueParser<Value = T> {
+    let values = T::VALUES
+        .iter()
+        .map(|v| PossibleValue::new(v.name()).aliases(v.names()[1..].iter().copied()));
+    PossibleValuesParser::new(values).try_map(|name| T::from_name(&name))
 }

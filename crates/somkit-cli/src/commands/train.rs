@@ -7,21 +7,19 @@
 //! [`crate::distributed`].
 
 use anyhow::{bail, Context, Result};
-use clap::{Args, ValueEnum};
-use serde::Serialize;
+use clap::Args;
 use serde_json::json;
 use somkit::{
-    Grid, Init, Kernel, Mode, Neighbourhood, Order, Samples, Som, TimeUnit, Topology, TrainConfig,
-    Trainer, VectorDistance,
+    Grid, Init, InitMethod, Kernel, Mode, Neighbourhood, Order, Samples, Som, TimeUnit, Topology,
+    TrainConfig, Trainer, VectorDistance,
 };
 
-use crate::args::{Common, InputArgs};
+use crate::args::{named, Common, InputArgs};
 use crate::checkpoint;
 use crate::interrupt::{self, Interrupted, Signal};
 use crate::memory::{self, Extra};
 use crate::output::OutDir;
 use crate::progress::Progress;
-use crate::training::plan::FlagNames;
 use crate::training::{
     train_from, write_results, Measure, MeasuredRun, ScheduleShape, ScheduleSpec, Start, Summary,
     TrainPlan,
@@ -39,20 +37,20 @@ pub struct TrainArgs {
     #[arg(long, value_name = "C", allow_negative_numbers = true, value_parser = map_side)]
     pub cols: usize,
     /// Grid lattice.
-    #[arg(long, value_enum, default_value_t = TopologyArg::Rect)]
-    pub topology: TopologyArg,
+    #[arg(long, value_parser = named::<Topology>(), default_value_t = Topology::Rectangular)]
+    pub topology: Topology,
     /// Wrap distances around the edges (a torus).
     #[arg(long)]
     pub toroidal: bool,
     /// Neighbourhood function.
-    #[arg(long, value_enum, default_value_t = KernelArg::Gaussian)]
-    pub neighbourhood: KernelArg,
+    #[arg(long, value_parser = named::<Kernel>(), default_value_t = Kernel::Gaussian)]
+    pub neighbourhood: Kernel,
     /// Neighbourhood cut-off, in multiples of sigma (none by default).
     #[arg(allow_negative_numbers = true, long, value_name = "SIGMAS")]
     pub cutoff: Option<f64>,
     /// Online (sample by sample) or batch (Kohonen's batch map) training.
-    #[arg(long, value_enum, default_value_t = ModeArg::Online)]
-    pub mode: ModeArg,
+    #[arg(long, value_parser = named::<Mode>(), default_value_t = Mode::Online)]
+    pub mode: Mode,
     /// Passes over the data.
     #[arg(long, default_value_t = 10, value_name = "E")]
     pub epochs: usize,
@@ -102,14 +100,14 @@ pub struct TrainArgs {
     )]
     pub sigma_tau: f64,
     /// What the schedules' time counts (default: iterations online, epochs in batch).
-    #[arg(long, value_enum)]
-    pub time_unit: Option<TimeUnitArg>,
+    #[arg(long, value_parser = named::<TimeUnit>())]
+    pub time_unit: Option<TimeUnit>,
     /// Presentation order in online training.
-    #[arg(long, value_enum, default_value_t = OrderArg::Shuffled)]
-    pub order: OrderArg,
+    #[arg(long, value_parser = named::<Order>(), default_value_t = Order::Shuffled)]
+    pub order: Order,
     /// Initialisation of the codebook.
-    #[arg(long, value_enum, default_value_t = InitArg::Pca)]
-    pub init: InitArg,
+    #[arg(long, value_parser = named::<InitMethod>(), default_value_t = InitMethod::Pca)]
+    pub init: InitMethod,
     /// The value of every weight with `--init constant`.
     #[arg(
         allow_negative_numbers = true,
@@ -119,8 +117,8 @@ pub struct TrainArgs {
     )]
     pub init_value: f32,
     /// Distance between samples and codebook vectors.
-    #[arg(long, value_enum, default_value_t = DistanceArg::Euclidean)]
-    pub distance: DistanceArg,
+    #[arg(long, value_parser = named::<VectorDistance>(), default_value_t = VectorDistance::Euclidean)]
+    pub distance: VectorDistance,
     /// Draw the codebook as images of HxW pixels (default 28x28 for 784-dimensional data).
     #[arg(long, value_name = "HxW")]
     pub image: Option<String>,
@@ -150,93 +148,11 @@ pub struct TrainArgs {
     pub common: Common,
 }
 
-/// Grid lattice.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum TopologyArg {
-    /// Square lattice, 8 neighbours.
-    Rect,
-    /// Hexagonal lattice, 6 neighbours.
-    Hex,
-}
-
-/// Neighbourhood function.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum KernelArg {
-    /// exp(-d^2 / (2 sigma^2)).
-    Gaussian,
-    /// 1 within sigma, else 0.
-    Bubble,
-    /// (1 - d^2/sigma^2) exp(-d^2 / (2 sigma^2)).
-    MexicanHat,
-    /// max(0, 1 - d/sigma).
-    Triangle,
-}
-
-/// Training mode.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ModeArg {
-    /// Sample by sample.
-    Online,
-    /// Kohonen's batch map.
-    Batch,
-}
-
-/// What schedule time counts.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum TimeUnitArg {
-    /// Sample presentations.
-    Iteration,
-    /// Epochs.
-    Epoch,
-}
-
-/// Presentation order.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum OrderArg {
-    /// A new random order every epoch.
-    Shuffled,
-    /// The file's order.
-    Sequential,
-}
-
-/// Codebook initialisation.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum InitArg {
-    /// Every weight set to `--init-value`.
-    Constant,
-    /// Uniform within the data's bounding box.
-    Uniform,
-    /// Randomly drawn samples.
-    Samples,
-    /// The plane of the two leading principal components.
-    Pca,
-}
-
-/// Vector distance.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum DistanceArg {
-    /// Euclidean.
-    Euclidean,
-    /// Sum of absolute differences.
-    Manhattan,
-    /// Largest absolute difference.
-    Chebyshev,
-    /// One minus the cosine similarity.
-    Cosine,
-}
-
 impl TrainPlan {
     /// Checks every flag and builds the plan, consuming the flags so that nothing after
     /// this reads them again.
     pub(crate) fn from_args(args: TrainArgs) -> Result<TrainPlan> {
-        if args.distributed && args.mode != ModeArg::Batch {
+        if args.distributed && args.mode != Mode::Batch {
             bail!("distributed training runs the batch map: give --mode batch");
         }
         let input = args.input.spec()?;
@@ -252,16 +168,6 @@ impl TrainPlan {
         let grid = grid(&args)?;
         let config = config(&args)?;
         let (lr, sigma) = schedules(&args)?;
-        let names = FlagNames {
-            topology: match args.topology {
-                TopologyArg::Rect => "rect",
-                TopologyArg::Hex => "hex",
-            },
-            mode: match args.mode {
-                ModeArg::Online => "online",
-                ModeArg::Batch => "batch",
-            },
-        };
         let mut plan = TrainPlan {
             input,
             grid,
@@ -294,42 +200,25 @@ impl TrainPlan {
 }
 
 fn grid(args: &TrainArgs) -> Result<Grid> {
-    let topology = match args.topology {
-        TopologyArg::Rect => Topology::Rectangular,
-        TopologyArg::Hex => Topology::Hexagonal,
-    };
-    Grid::new(args.rows, args.cols, topology, args.toroidal).context("bad map grid")
+    Grid::new(args.rows, args.cols, args.topology, args.toroidal).context("bad map grid")
 }
 
 /// The training settings without the schedules.
 fn config(args: &TrainArgs) -> Result<TrainConfig> {
-    let kernel = match args.neighbourhood {
-        KernelArg::Gaussian => Kernel::Gaussian,
-        KernelArg::Bubble => Kernel::Bubble,
-        KernelArg::MexicanHat => Kernel::MexicanHat,
-        KernelArg::Triangle => Kernel::Triangle,
-    };
-    let mut neighbourhood = Neighbourhood::new(kernel);
+    let mut neighbourhood = Neighbourhood::new(args.neighbourhood);
     if let Some(c) = args.cutoff {
         neighbourhood = neighbourhood.with_cutoff(c).context("bad --cutoff")?;
     }
-    let (base, mode) = match args.mode {
-        ModeArg::Online => (TrainConfig::online(args.epochs), Mode::Online),
-        ModeArg::Batch => (TrainConfig::batch(args.epochs), Mode::Batch),
+    let base = match args.mode {
+        Mode::Online => TrainConfig::online(args.epochs),
+        Mode::Batch => TrainConfig::batch(args.epochs),
     };
-    let time_unit = match (args.time_unit, mode) {
-        (Some(TimeUnitArg::Iteration), _) => TimeUnit::Iteration,
-        (Some(TimeUnitArg::Epoch), _) | (None, Mode::Batch) => TimeUnit::Epoch,
-        (None, Mode::Online) => TimeUnit::Iteration,
-    };
-    let order = match args.order {
-        OrderArg::Shuffled => Order::Shuffled,
-        OrderArg::Sequential => Order::Sequential,
-    };
+    // Without --time-unit, the mode's default: iterations online, epochs in batch.
+    let time_unit = args.time_unit.unwrap_or(base.time_unit);
     Ok(base
         .time_unit(time_unit)
         .neighbourhood(neighbourhood)
-        .order(order)
+        .order(args.order)
         .seed(args.common.seed))
 }
 
@@ -357,26 +246,10 @@ fn schedules(args: &TrainArgs) -> Result<(ScheduleSpec, ScheduleSpec)> {
 }
 
 fn init(args: &TrainArgs) -> Result<Init> {
-    Ok(match args.init {
-        InitArg::Constant => {
-            if !args.init_value.is_finite() {
-                bail!("--init-value must be finite");
-            }
-            Init::Constant(args.init_value)
-        }
-        InitArg::Uniform => Init::Uniform,
-        InitArg::Samples => Init::Samples,
-        InitArg::Pca => Init::Pca,
-    })
-}
-
-fn distance(arg: DistanceArg) -> VectorDistance {
-    match arg {
-        DistanceArg::Euclidean => VectorDistance::Euclidean,
-        DistanceArg::Manhattan => VectorDistance::Manhattan,
-        DistanceArg::Chebyshev => VectorDistance::Chebyshev,
-        DistanceArg::Cosine => VectorDistance::Cosine,
+    if args.init == InitMethod::Constant && !args.init_value.is_finite() {
+        bail!("--init-value must be finite");
     }
+    Ok(args.init.with_value(args.init_value))
 }
 
 /// Parses a map side: a whole number of at least 1.

@@ -36,15 +36,6 @@ pub struct TrainPlan {
     /// One JSON object on standard output instead of the table.
     pub json: bool,
     pub quiet: bool,
-    /// How `metrics.json` names the topology and the mode: as the flags spell them.
-    pub names: FlagNames,
-}
-
-/// The spellings of the flag values that `metrics.json` repeats.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct FlagNames {
-    pub topology: &'static str,
-    pub mode: &'static str,
 }
 
 impl TrainPlan {

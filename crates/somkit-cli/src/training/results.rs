@@ -4,7 +4,7 @@
 
 use anyhow::{Context, Result};
 use serde_json::{json, Value};
-use somkit::{Quality, Som};
+use somkit::{Named, Quality, Som};
 
 use crate::output::{print_json, OutDir};
 use crate::pictures;
@@ -103,10 +103,10 @@ fn metrics(som: &Som, s: &Summary, files: &[String]) -> Value {
         "grid": {
             "rows": plan.grid.rows(),
             "cols": plan.grid.cols(),
-            "topology": plan.names.topology,
+            "topology": plan.grid.topology().short_name(),
             "toroidal": plan.grid.is_toroidal(),
         },
-        "mode": plan.names.mode,
+        "mode": plan.config.mode.name(),
         "seed": plan.seed,
         "labelled": som.labels().is_some(),
         "history": s.history,
