@@ -6,9 +6,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::axes::{
-    check_drawable, check_drawable_points, finite_range, style_mesh, y_label_width,
-};
+use crate::axes::{check_drawable, check_drawable_points, finite_range, style_mesh, y_label_width};
 use crate::error::{Result, VizError};
 use crate::labels::{place_labels, Box2, LabelItem};
 use crate::layout::{inset, split_h, ChartFrame};

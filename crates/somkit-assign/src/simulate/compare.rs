@@ -113,7 +113,10 @@ pub fn standard_planners(seed: u64) -> Result<Vec<Box<dyn Planner>>> {
 /// assert!(c.gaps[0].total_distance.unwrap() >= -1e-9); // the exact re-solve is optimal here
 /// # Ok::<(), somkit_assign::AssignError>(())
 /// ```
-pub fn compare(scenario: &Scenario, seed: u64) -> Result<(Vec<SimulationResult>, ScenarioComparison)> {
+pub fn compare(
+    scenario: &Scenario,
+    seed: u64,
+) -> Result<(Vec<SimulationResult>, ScenarioComparison)> {
     compare_with(scenario, seed, &RunOptions::default())
 }
 

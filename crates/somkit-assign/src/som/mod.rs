@@ -13,7 +13,13 @@
 macro_rules! check_shared_dynamics {
     ($p:expr) => {
         super::check_dynamics(
-            $p.beta, $p.alpha, $p.g0, $p.radius, $p.eta, $p.epsilon, $p.max_epochs,
+            $p.beta,
+            $p.alpha,
+            $p.g0,
+            $p.radius,
+            $p.eta,
+            $p.epsilon,
+            $p.max_epochs,
         )
     };
 }
@@ -185,7 +191,7 @@ pub(crate) fn check_dynamics(
     if !(beta > 0.0 && beta <= 1.0) {
         return bad("beta", beta, "must lie in (0, 1]");
     }
-    if !(alpha >= 0.0 && alpha < 1.0) {
+    if !(0.0..1.0).contains(&alpha) {
         return bad("alpha", alpha, "must lie in [0, 1)");
     }
     if !(g0.is_finite() && g0 > 0.0) {
@@ -194,7 +200,7 @@ pub(crate) fn check_dynamics(
     if !(radius.is_finite() && radius >= 0.0) {
         return bad("radius", radius, "must be finite and non-negative");
     }
-    if !(eta >= 0.0 && eta < 0.5) {
+    if !(0.0..0.5).contains(&eta) {
         return bad("eta", eta, "must lie in [0, 0.5)");
     }
     if let Some(e) = epsilon {

@@ -32,7 +32,12 @@ pub struct ClassifyArgs {
 pub fn run(args: ClassifyArgs) -> Result<()> {
     let spec = args.input.spec()?;
     let progress = Progress::new(args.common.output.quiet);
-    let out = args.common.output.out.as_ref().map(|dir| OutDir::new(dir, false));
+    let out = args
+        .common
+        .output
+        .out
+        .as_ref()
+        .map(|dir| OutDir::new(dir, false));
     if let Some(out) = &out {
         out.begin("classify")?;
     }

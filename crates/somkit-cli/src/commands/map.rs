@@ -69,7 +69,12 @@ pub fn csv_text(rows: &[Mapped]) -> String {
 pub fn run(args: MapArgs) -> Result<()> {
     let spec = args.input.spec()?;
     let progress = Progress::new(args.common.output.quiet);
-    let out = args.common.output.out.as_ref().map(|dir| OutDir::new(dir, false));
+    let out = args
+        .common
+        .output
+        .out
+        .as_ref()
+        .map(|dir| OutDir::new(dir, false));
     if let Some(out) = &out {
         out.begin("map")?;
     }

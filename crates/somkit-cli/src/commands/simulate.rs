@@ -9,7 +9,7 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use serde_json::json;
 use somkit_assign::simulate::{
-    compare_with, ScenarioComparison, Event, RunOptions, Scenario, SimulationResult, Status,
+    compare_with, Event, RunOptions, Scenario, ScenarioComparison, SimulationResult, Status,
 };
 use somkit_assign::Point;
 use somkit_viz::{draw_assignment, AssignmentOptions};
@@ -108,10 +108,7 @@ pub fn run(args: SimulateArgs) -> Result<()> {
     let scenario = scenario.with_seed(seed);
     check_memory(&scenario, args.memory_limit)?;
     let progress = Progress::new(args.output.quiet || args.output.json);
-    let out = OutDir::new(
-        args.output.out_dir("out/simulate"),
-        args.output.svg,
-    );
+    let out = OutDir::new(args.output.out_dir("out/simulate"), args.output.svg);
     out.begin("simulate")?;
     // The animation is drawn from the trajectories: the runs keep no frames.
     let options = RunOptions { frame_every: 0 };

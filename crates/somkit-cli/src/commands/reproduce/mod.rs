@@ -22,8 +22,8 @@ use std::time::Instant;
 use anyhow::Result;
 use clap::Args;
 use serde::Serialize;
-use somkit_soccer::ShotFrame;
 use somkit_assign::compare::MethodSummary;
+use somkit_soccer::ShotFrame;
 
 use crate::args::{Common, DataArgs};
 use crate::datasets::DataDir;
