@@ -39,22 +39,19 @@ fn a_missing_model_file_is_named_once() {
 }
 
 #[test]
-fn a_picture_that_cannot_be_written_is_named_once() {
+fn an_input_that_cannot_be_opened_is_named_once() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("out");
-    // A folder where the U-matrix picture should go: renaming onto it fails.
-    std::fs::create_dir_all(out.join("u_matrix.png")).unwrap();
+    // A file name longer than the system allows: looking it up fails.
+    let input = dir.path().join(format!("{}.csv", "x".repeat(300)));
     let line = run_error(
         somkit()
-            .args([
-                "train", "--rows", "2", "--cols", "2", "--epochs", "1", "--quiet",
-            ])
+            .args(["train", "--rows", "2", "--cols", "2", "--quiet"])
             .arg("--input")
-            .arg(data("colors/greys5.csv"))
+            .arg(&input)
             .arg("--out")
-            .arg(&out),
+            .arg(dir.path().join("out")),
     );
-    assert!(line.contains("u_matrix.png"), "{line}");
+    assert!(line.contains("xxx.csv"), "{line}");
     says_it_once(&line);
 }
 
@@ -72,15 +69,15 @@ fn a_missing_routing_instance_is_named_once() {
 }
 
 #[test]
-fn an_output_folder_that_is_a_file_is_named_once() {
+fn an_output_folder_that_cannot_be_made_is_named_once() {
     let dir = tempfile::tempdir().unwrap();
-    let blocker = dir.path().join("taken");
-    std::fs::write(&blocker, "a file, not a folder").unwrap();
+    // A folder name longer than the system allows: creating it fails.
+    let out = dir.path().join("x".repeat(300));
     let line = run_error(
         somkit()
             .args(["assign", "--random", "3", "3", "--quiet"])
             .arg("--out")
-            .arg(blocker.join("out")),
+            .arg(&out),
     );
     says_it_once(&line);
 }
