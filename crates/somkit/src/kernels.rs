@@ -440,21 +440,33 @@ mod x86 {
         _mm_cvtss_f32(_mm_add_ss(e, _mm_movehdup_ps(e)))
     }
 
-    /// [`sqdist256`] of `a` and `b`, and the least value of `b` (NaN aside).
+    /// [`sqdist256`] of `a` and `b`, and the least value of `b` (NaN aside), or with
+    /// `ZEROS` (for non-negative `b`) its least non-zero value (+∞ when all are 0).
     #[target_feature(enable = "avx2,fma")]
-    pub(super) unsafe fn sqdist_min256(a: &[f32], b: &[f32]) -> (f32, f32) {
+    pub(super) unsafe fn sqdist_least256<const ZEROS: bool>(a: &[f32], b: &[f32]) -> (f32, f32) {
         let split = a.len() / LANES * LANES;
         let (pa, pb) = (a.as_ptr(), b.as_ptr());
         let mut acc_v = [_mm256_setzero_ps(); 8];
+        // The least value, or (ZEROS) the least bits − 1 as unsigned: +0 gives the most.
         let mut least = _mm256_set1_ps(f32::INFINITY);
+        let ones = _mm256_set1_epi32(-1);
+        let mut least_bits = ones;
         let mut i = 0;
+        let mut track = |xb: __m256| {
+            if ZEROS {
+                let below = _mm256_add_epi32(_mm256_castps_si256(xb), ones);
+                least_bits = _mm256_min_epu32(below, least_bits);
+            } else {
+                least = _mm256_min_ps(xb, least);
+            }
+        };
         while i < split {
             for (q, acc) in acc_v.iter_mut().enumerate() {
                 // SAFETY: i + 8q + 8 <= split <= len of both slices.
                 unsafe {
                     let xa = _mm256_loadu_ps(pa.add(i + 8 * q));
                     let xb = _mm256_loadu_ps(pb.add(i + 8 * q));
-                    least = _mm256_min_ps(xb, least);
+                    track(xb);
                     let d = _mm256_sub_ps(xa, xb);
                     *acc = _mm256_fmadd_ps(d, d, *acc);
                 }
@@ -470,7 +482,7 @@ mod x86 {
                 unsafe {
                     let xa = _mm256_loadu_ps(pa.add(at));
                     let xb = _mm256_loadu_ps(pb.add(at));
-                    least = _mm256_min_ps(xb, least);
+                    track(xb);
                     let d = _mm256_sub_ps(xa, xb);
                     *acc = _mm256_fmadd_ps(d, d, *acc);
                 }
@@ -479,17 +491,28 @@ mod x86 {
                 unsafe {
                     let xa = _mm256_maskload_ps(pa.add(at), mask);
                     let xb = _mm256_maskload_ps(pb.add(at), mask);
-                    let lanes = _mm256_blendv_ps(least, xb, _mm256_castsi256_ps(mask));
-                    least = _mm256_min_ps(lanes, least);
+                    // The lanes past the end hold +0: clear with ZEROS, +∞ without.
+                    let inf = _mm256_set1_ps(f32::INFINITY);
+                    track(_mm256_blendv_ps(inf, xb, _mm256_castsi256_ps(mask)));
                     let d = _mm256_sub_ps(xa, xb);
                     *acc = _mm256_fmadd_ps(d, d, *acc);
                 }
             }
         }
-        let mut mins = [0f32; 8];
-        // SAFETY: mins holds 8 floats.
-        unsafe { _mm256_storeu_ps(mins.as_mut_ptr(), least) };
-        let least = mins.iter().fold(f32::INFINITY, |m, v| m.min(*v));
+        let least = if ZEROS {
+            let mut lanes = [0u32; 8];
+            // SAFETY: lanes holds 8 u32.
+            unsafe { _mm256_storeu_si256(lanes.as_mut_ptr().cast(), least_bits) };
+            match lanes.iter().min() {
+                Some(&u) if u < f32::INFINITY.to_bits() => f32::from_bits(u + 1),
+                _ => f32::INFINITY,
+            }
+        } else {
+            let mut lanes = [0f32; 8];
+            // SAFETY: lanes holds 8 floats.
+            unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), least) };
+            lanes.iter().fold(f32::INFINITY, |m, v| m.min(*v))
+        };
         // SAFETY: the features are enabled on this function.
         (unsafe { combine256(acc_v) }, least)
     }
@@ -702,16 +725,17 @@ pub(crate) fn pull_then_distance(w: &mut [f32], x: &[f32], s: f32, y: &[f32]) ->
     }
 }
 
-/// [`pull_then_distance`] for a unit whose every weight is at least [`CLEAR_FLOOR`] when
-/// `clear` (its pull then skips the flush, which would change nothing); also says whether
-/// every new weight is. The same bits as [`pull_then_distance`] either way.
+/// [`pull_then_distance`], skipping the flush when `clear` (the caller knows that it would
+/// change nothing, see `train::clearance`); also returns the least new weight (with
+/// `zeros`, for non-negative weights: the least non-zero one), or 0 where not tracked.
+/// The same bits as [`pull_then_distance`] either way.
 pub(crate) fn pull_then_distance_tracked(
     w: &mut [f32],
-    x: &[f32],
-    s: f32,
+    (x, s): (&[f32], f32),
     y: &[f32],
     clear: bool,
-) -> (f32, bool) {
+    zeros: bool,
+) -> (f32, f32) {
     assert!(w.len() == x.len() && w.len() == y.len());
     match isa() {
         // SAFETY: the features were detected at run time.
@@ -722,11 +746,14 @@ pub(crate) fn pull_then_distance_tracked(
             } else {
                 avx2::pull_towards(w, x, s);
             }
-            let (d, least) = x86::sqdist_min256(y, w);
-            (d, least >= CLEAR_FLOOR)
+            if zeros {
+                x86::sqdist_least256::<true>(y, w)
+            } else {
+                x86::sqdist_least256::<false>(y, w)
+            }
         },
-        // The other versions always flush (and never report a unit clear).
-        _ => (pull_then_distance(w, x, s, y), false),
+        // The other versions always flush (and track nothing).
+        _ => (pull_then_distance(w, x, s, y), 0.0),
     }
 }
 
@@ -1026,19 +1053,19 @@ mod tests {
     }
 
     #[test]
-    fn the_tracked_pass_gives_the_same_bits_and_tells_clear_units() {
+    fn the_tracked_pass_gives_the_same_bits_and_the_least_weight() {
         let mut state = 7u64;
         for n in (0usize..=136).chain([300, 784]) {
             for case in 0..4 {
-                // Weights around the clear floor in case 0, well above it otherwise.
+                // Weights around the clear floor in case 0, exact zeros in case 3.
                 let w0: Vec<f32> = (0..n)
                     .map(|i| {
                         let r = xorshift(&mut state);
                         let u = (r >> 40) as f32 / (1u64 << 24) as f32;
-                        if case == 0 && i % 7 == 3 {
-                            CLEAR_FLOOR * (0.5 + 2.0 * u)
-                        } else {
-                            0.01 + u
+                        match (case, i % 7) {
+                            (0, 3) => CLEAR_FLOOR * (0.5 + 2.0 * u),
+                            (3, 2 | 5) => 0.0,
+                            _ => 0.01 + u,
                         }
                     })
                     .collect();
@@ -1047,25 +1074,62 @@ mod tests {
                 } else {
                     wave(n, 0.3 + case as f32)
                 };
+                let x: Vec<f32> = x.iter().map(|v| v.abs()).collect();
                 let y = wave(n, 1.1);
                 let s = [0.5f32, 0.99, 1e-3, 0.25][case];
                 let clear = w0.iter().all(|v| *v >= CLEAR_FLOOR);
                 let mut want = w0.clone();
                 let want_d = pull_then_distance(&mut want, &x, s, &y);
-                let want_clear = want.iter().all(|v| *v >= CLEAR_FLOOR);
+                let least = want.iter().fold(f32::INFINITY, |m, v| m.min(*v));
+                let least_non_zero = want
+                    .iter()
+                    .filter(|v| **v != 0.0)
+                    .fold(f32::INFINITY, |m, v| m.min(*v));
                 for isa in available_isas() {
-                    let mut w = w0.clone();
-                    let (d, now) =
-                        with_isa(isa, || pull_then_distance_tracked(&mut w, &x, s, &y, clear));
-                    assert_eq!(w, want, "{isa:?} {n} {case}");
-                    assert_eq!(d.to_bits(), want_d.to_bits(), "{isa:?} {n} {case}");
-                    // Never clear when it is not; clear where the AVX2 version tracks it.
-                    assert!(!now || want_clear, "{isa:?} {n} {case}");
-                    if isa == Isa::Avx2 {
-                        assert_eq!(now, want_clear, "{n} {case}");
+                    for zeros in [false, true] {
+                        let mut w = w0.clone();
+                        let (d, got) = with_isa(isa, || {
+                            pull_then_distance_tracked(&mut w, (&x, s), &y, clear, zeros)
+                        });
+                        assert_eq!(w, want, "{isa:?} {n} {case}");
+                        assert_eq!(d.to_bits(), want_d.to_bits(), "{isa:?} {n} {case}");
+                        let tracked = if zeros { least_non_zero } else { least };
+                        if isa == Isa::Avx2 {
+                            assert_eq!(got, tracked, "{n} {case} {zeros}");
+                        } else {
+                            assert_eq!(got, 0.0);
+                        }
                     }
                 }
             }
+        }
+    }
+
+    /// The claim behind the non-negative rule of `train::clearance`: for w, x ≥ 0 and
+    /// 0 < s ≤ 1/2, a pull keeps at least (1 − s)(1 − 2⁻²¹) of w, and from 0 gives s·x.
+    #[test]
+    fn a_non_negative_pull_keeps_half_its_weight() {
+        let mut state = 0x1234_5678_9abc_def1u64;
+        for _ in 0..2_000_000 {
+            let r = xorshift(&mut state);
+            let w = f32::from_bits(0x1f00_0000 + (r % 0x0500_0000) as u32);
+            let r2 = xorshift(&mut state);
+            let x = match r2 % 4 {
+                0 => 0.0,
+                1 => w * ((r2 >> 8) % 1000) as f32 / 1000.0,
+                2 => f32::from_bits(0x1f00_0000 + ((r2 >> 8) % 0x0500_0000) as u32),
+                _ => ((r2 >> 8) % 1000) as f32 / 1000.0,
+            };
+            let r3 = xorshift(&mut state);
+            let s = match r3 % 3 {
+                0 => 0.5,
+                1 => ((r3 >> 8) % 100_000 + 1) as f32 / 200_000.0,
+                _ => f32::from_bits(0x2000_0000 + ((r3 >> 8) % 0x1e00_0000) as u32),
+            };
+            let v = w + s * (x - w);
+            let kept = w as f64 * (1.0 - s as f64) * (1.0 - 2f64.powi(-21));
+            assert!(v as f64 >= kept, "w {w:e} x {x:e} s {s:e}: {v:e}");
+            assert_eq!((0.0 + s * (x - 0.0)).to_bits(), (s * x).to_bits());
         }
     }
 

@@ -23,6 +23,7 @@
 //! number of threads.
 
 mod batch;
+mod clearance;
 mod online;
 mod steps;
 mod sums;

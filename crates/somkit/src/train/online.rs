@@ -22,6 +22,7 @@
 use rand::seq::SliceRandom;
 use rayon::prelude::*;
 
+use super::clearance::{Clearance, Rule};
 use super::steps::StepWeights;
 use super::{Order, Trainer, MIN_SIGMA};
 use crate::bmu::{best_unit, better};
@@ -86,11 +87,11 @@ pub(super) fn present(
         return (lr, sigma);
     };
     let mut winner = best_unit(data.row(first), som.codebook_ref(), metric, missing[first]).0;
-    // Per unit: every weight is at least CLEAR_FLOOR (its next pull needs no flush).
-    let mut clear = vec![false; som.units()];
+    let mut clear = Clearance::new(data, som, config.neighbourhood.kernel());
     for (step, &i) in order.iter().enumerate() {
         let (t, total) = time(step);
         lr = config.learning_rate.value(t, total);
+        clear.step(lr);
         sigma = trainer.radius().value(t, total).max(MIN_SIGMA);
         steps.fill(&grid, &config.neighbourhood, winner, lr, sigma);
         let update = Update {
@@ -118,14 +119,14 @@ struct Update<'a> {
 }
 
 /// Applies the pull and finds the winner of the next sample `(y, y_missing)`, if any.
-/// `clear` says per unit whether every weight is at least [`kernels::CLEAR_FLOOR`]; the
-/// fused euclidean pass keeps it up to date, the other paths reset it.
+/// `clear` says which units are clear (see [`Clearance`]); the fused euclidean pass keeps
+/// it up to date, the other paths reset it.
 fn update_and_search(
     som: &mut Som,
     u: &Update,
     next: Option<(&[f32], bool)>,
     metric: VectorDistance,
-    clear: &mut [bool],
+    clear: &mut Clearance,
 ) -> Option<usize> {
     let dim = som.dim();
     let plain = metric == VectorDistance::Euclidean && !u.missing;
@@ -134,12 +135,22 @@ fn update_and_search(
             pull_spans_across_units(som, u);
             Some(best_unit(y, som.codebook_ref(), metric, false).0)
         }
-        Some((y, false)) if plain && dim >= FUSED_MIN_DIM => Some(fused_pass(som, u, y, clear)),
+        Some((y, false)) if plain && dim >= FUSED_MIN_DIM => {
+            Some(fused_pass(som, u, y, clear.rule, &mut clear.units))
+        }
         Some((y, y_missing)) if dim >= FUSED_MIN_DIM => {
-            Some(fused_pass_general(som, u, y, y_missing, metric, clear))
+            clear.reset();
+            Some(fused_pass_general(
+                som,
+                u,
+                y,
+                y_missing,
+                metric,
+                &mut clear.units,
+            ))
         }
         _ => {
-            clear.fill(false);
+            clear.reset();
             if plain && dim <= kernels::SMALL_DIM {
                 pull_spans_across_units(som, u);
             } else {
@@ -192,15 +203,17 @@ fn pull(w: &mut [f32], u: &Update, s: f32) {
 }
 
 /// Euclidean, no missing values: each unit pulled and scored against `y` in one pass.
-fn fused_pass(som: &mut Som, u: &Update, y: &[f32], clear: &mut [bool]) -> usize {
+fn fused_pass(som: &mut Som, u: &Update, y: &[f32], rule: Rule, least: &mut [f32]) -> usize {
     let steps = &u.steps.steps;
-    in_chunks(som, clear, &|first, chunk, clear, dim| {
+    in_chunks(som, least, &|first, chunk, least, dim| {
         let mut best = (first, f32::INFINITY);
-        for (k, (w, c)) in chunk.chunks_exact_mut(dim).zip(clear).enumerate() {
+        for (k, (w, m)) in chunk.chunks_exact_mut(dim).zip(least).enumerate() {
             let s = steps[first + k];
             let score = if s != 0.0 {
-                let (score, now) = kernels::pull_then_distance_tracked(w, u.x, s, y, *c);
-                *c = now;
+                let skip = rule.allows(s, *m);
+                let (score, now) =
+                    kernels::pull_then_distance_tracked(w, (u.x, s), y, skip, rule.zeros);
+                *m = now;
                 score
             } else {
                 kernels::squared_distance(y, w)
@@ -220,10 +233,10 @@ fn fused_pass_general(
     y: &[f32],
     y_missing: bool,
     metric: VectorDistance,
-    clear: &mut [bool],
+    least: &mut [f32],
 ) -> usize {
-    in_chunks(som, clear, &|first, chunk, clear, dim| {
-        clear.fill(false);
+    // The least weights were reset and stay so.
+    in_chunks(som, least, &|first, chunk, _, dim| {
         let mut best = (first, f32::INFINITY);
         for (k, w) in chunk.chunks_exact_mut(dim).enumerate() {
             pull(w, u, u.steps.steps[first + k]);
@@ -240,27 +253,27 @@ fn fused_pass_general(
     })
 }
 
-/// Scores a chunk of units: (first unit, their weights, their `clear` flags, dim) → the
+/// Scores a chunk of units: (first unit, their weights, their tracked least weights, dim) → the
 /// best (unit, score).
-type ChunkScan<'a> = dyn Fn(usize, &mut [f32], &mut [bool], usize) -> (usize, f32) + Sync + 'a;
+type ChunkScan<'a> = dyn Fn(usize, &mut [f32], &mut [f32], usize) -> (usize, f32) + Sync + 'a;
 
-/// Runs `scan(first unit, units, flags, dim)` over the codebook, in one chunk per thread
+/// Runs `scan(first unit, units, least weights, dim)` over the codebook, in one chunk per thread
 /// when the work is large, and returns the best unit found (the lowest score, then the
 /// lowest index: the same answer whatever the chunking).
-fn in_chunks(som: &mut Som, clear: &mut [bool], scan: &ChunkScan) -> usize {
+fn in_chunks(som: &mut Som, least: &mut [f32], scan: &ChunkScan) -> usize {
     let dim = som.dim();
     let units = som.units();
     let codebook = som.codebook_mut();
     if units * dim < PARALLEL_UPDATE_WORK {
-        return scan(0, codebook, clear, dim).0;
+        return scan(0, codebook, least, dim).0;
     }
     let threads = rayon::current_num_threads().max(1);
     let chunk_units = units.div_ceil(threads).max(64);
     codebook
         .par_chunks_mut(chunk_units * dim)
-        .zip(clear.par_chunks_mut(chunk_units))
+        .zip(least.par_chunks_mut(chunk_units))
         .enumerate()
-        .map(|(c, (chunk, flags))| scan(c * chunk_units, chunk, flags, dim))
+        .map(|(c, (chunk, least))| scan(c * chunk_units, chunk, least, dim))
         .reduce(|| (usize::MAX, f32::INFINITY), better)
         .0
 }
