@@ -160,17 +160,19 @@ fn assign_som<'py>(
     })
 }
 
-/// A uniformly random arrangement and the expected cost of one.
+/// A uniformly random arrangement (among those meeting the demands) and the expected cost
+/// of one.
 #[pyfunction]
-#[pyo3(signature = (robots, targets, seed = 0))]
+#[pyo3(signature = (robots, targets, seed = 0, demands = None))]
 fn assign_random<'py>(
     py: Python<'py>,
     robots: &Bound<'py, PyAny>,
     targets: &Bound<'py, PyAny>,
     seed: u64,
+    demands: Option<Vec<usize>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     guard(|| {
-        let inst = instance(robots, targets, None)?;
+        let inst = instance(robots, targets, demands)?;
         let a = random::random_assignment(&inst, seed).map_err(assign_error)?;
         let expected = random::expected_random_cost(&inst).map_err(assign_error)?;
         let d = PyDict::new(py);
@@ -183,7 +185,8 @@ fn assign_random<'py>(
 
 /// Every arrangement: count, min, max, mean, variance, histogram and ranks of `queries`.
 #[pyfunction]
-#[pyo3(signature = (robots, targets, *, bins = 100, range = None, queries = None, limit = None))]
+#[pyo3(signature = (robots, targets, *, bins = 100, range = None, queries = None, limit = None, demands = None))]
+#[allow(clippy::too_many_arguments)]
 fn assign_enumerate<'py>(
     py: Python<'py>,
     robots: &Bound<'py, PyAny>,
@@ -192,9 +195,10 @@ fn assign_enumerate<'py>(
     range: Option<(f64, f64)>,
     queries: Option<Vec<Vec<usize>>>,
     limit: Option<u128>,
+    demands: Option<Vec<usize>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     guard(|| {
-        let inst = instance(robots, targets, None)?;
+        let inst = instance(robots, targets, demands)?;
         let mut opts = EnumerationOptions::default().bins(bins);
         if let Some((lo, hi)) = range {
             opts = opts.range(lo, hi);

@@ -77,6 +77,26 @@ def test_demands():
     assert counts[0] >= 2 and counts[1] >= 3
 
 
+def test_enumerate_and_random_with_demands_against_brute_force():
+    robots, targets = instance(6, 3, 8)
+    demands = [2, 1, 2]
+    d = np.linalg.norm(robots[:, None, :] - targets[None, :, :], axis=-1)
+    costs = np.array([
+        d[np.arange(6), a].sum()
+        for a in itertools.product(range(3), repeat=6)
+        if all(np.bincount(a, minlength=3) >= demands)
+    ])
+    e = assign.enumerate(robots, targets, bins=8, demands=demands)
+    assert e.count == len(costs)
+    assert (e.min, e.max) == (pytest.approx(costs.min()), pytest.approx(costs.max()))
+    assert e.mean == pytest.approx(costs.mean())
+    assert e.std_dev == pytest.approx(costs.std())
+    assert e.min == pytest.approx(assign.exact(robots, targets, demands=demands).cost)
+    r = assign.random(robots, targets, seed=2, demands=demands)
+    assert all(np.bincount(r.assignment, minlength=3) >= demands)
+    assert r.expected_cost == pytest.approx(costs.mean())
+
+
 def test_lists_are_accepted():
     sol = assign.exact([[0, 0], [4, 0]], [[0, 3], [4, 3]])
     assert sol.assignment.tolist() == [0, 1] and sol.cost == 6.0

@@ -99,12 +99,6 @@ pub enum AssignError {
         /// Number of robots K.
         robots: usize,
     },
-    /// This operation does not support target demands.
-    #[error("{operation} does not support target demands; use an instance without demands")]
-    DemandsNotSupported {
-        /// What was asked.
-        operation: &'static str,
-    },
     /// The text could not be read as an instance.
     #[error("cannot parse the instance ({format}) at line {line}: {message}")]
     Parse {

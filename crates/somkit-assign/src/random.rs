@@ -4,13 +4,18 @@
 //! least one robot). A draw picks a set partition of the robots into M blocks with the
 //! exact probabilities of the partition counts (kept as logarithms, so any K works), then
 //! a uniformly random bijection from blocks to targets.
+//!
+//! With target demands (target j at least n_j robots), "uniform" is over every such map
+//! of robots to targets: a draw picks how many robots each target gets, in turn, with the
+//! exact probabilities of the numbers of completions (again as logarithms), then which
+//! robots, by cutting a uniformly random order of the robots into pieces of those sizes.
 
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::assignment::Assignment;
-use crate::error::{AssignError, Result};
+use crate::error::Result;
 use crate::instance::Instance;
 
 /// Draws uniformly random arrangements for one instance size.
@@ -32,18 +37,23 @@ pub struct RandomAssigner {
     m: usize,
     /// ln W(rem, b): completions of a restricted growth string (see `enumerate`).
     log_w: Vec<f64>,
+    /// The counts behind draws with demands.
+    demands: Option<DemandCounts>,
 }
 
 impl RandomAssigner {
-    /// A sampler for an instance without demands with K ≥ M.
+    /// A sampler for an instance with K ≥ M (K ≥ Σ n_j with demands).
     pub fn new(inst: &Instance) -> Result<Self> {
-        if inst.demands().is_some() {
-            return Err(AssignError::DemandsNotSupported {
-                operation: "the random baseline",
-            });
-        }
         inst.check_cover()?;
         let (k, m) = (inst.num_robots(), inst.num_targets());
+        if let Some(d) = inst.demands() {
+            return Ok(RandomAssigner {
+                k,
+                m,
+                log_w: Vec::new(),
+                demands: Some(DemandCounts::new(k, d)),
+            });
+        }
         let log_w = if k == m {
             Vec::new()
         } else {
@@ -66,11 +76,19 @@ impl RandomAssigner {
             }
             w
         };
-        Ok(RandomAssigner { k, m, log_w })
+        Ok(RandomAssigner {
+            k,
+            m,
+            log_w,
+            demands: None,
+        })
     }
 
     /// One uniformly random arrangement.
     pub fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> Assignment {
+        if let Some(counts) = &self.demands {
+            return counts.sample(rng);
+        }
         let mut perm: Vec<usize> = (0..self.m).collect();
         perm.shuffle(rng);
         if self.k == self.m {
@@ -110,6 +128,116 @@ impl RandomAssigner {
     }
 }
 
+/// ln of the numbers of maps with demands: `suffix[j][r]` counts the maps of r robots onto
+/// targets j.. that meet their demands, `prefix[j][r]` those onto targets ..j.
+#[derive(Debug, Clone)]
+struct DemandCounts {
+    k: usize,
+    demands: Vec<usize>,
+    /// ln r! for r in 0..=k.
+    log_fact: Vec<f64>,
+    prefix: Vec<Vec<f64>>,
+    suffix: Vec<Vec<f64>>,
+}
+
+impl DemandCounts {
+    fn new(k: usize, demands: &[usize]) -> Self {
+        let mut log_fact = vec![0.0; k + 1];
+        for r in 1..=k {
+            log_fact[r] = log_fact[r - 1] + (r as f64).ln();
+        }
+        let m = demands.len();
+        let empty = |_| {
+            let mut v = vec![f64::NEG_INFINITY; k + 1];
+            v[0] = 0.0;
+            v
+        };
+        let mut counts = DemandCounts {
+            k,
+            demands: demands.to_vec(),
+            log_fact,
+            prefix: (0..=m).map(empty).collect(),
+            suffix: (0..=m).map(empty).collect(),
+        };
+        for j in 0..m {
+            counts.prefix[j + 1] = counts.extend(&counts.prefix[j], demands[j]);
+        }
+        for j in (0..m).rev() {
+            counts.suffix[j] = counts.extend(&counts.suffix[j + 1], demands[j]);
+        }
+        counts
+    }
+
+    /// ln C(r, s).
+    fn log_choose(&self, r: usize, s: usize) -> f64 {
+        self.log_fact[r] - self.log_fact[s] - self.log_fact[r - s]
+    }
+
+    /// The counts `ways` extended by one more target that needs `need` robots.
+    fn extend(&self, ways: &[f64], need: usize) -> Vec<f64> {
+        (0..=self.k)
+            .map(|r| {
+                (need..=r).fold(f64::NEG_INFINITY, |acc, s| {
+                    log_add(acc, self.log_choose(r, s) + ways[r - s])
+                })
+            })
+            .collect()
+    }
+
+    /// ln P(target j gets exactly s robots) under the uniform draw.
+    fn log_p_size(&self, j: usize, s: usize) -> f64 {
+        let (k, m) = (self.k, self.demands.len());
+        // Maps of the other k − s robots onto every target but j: a split between the
+        // targets before j and those after.
+        let others = (0..=k - s).fold(f64::NEG_INFINITY, |acc, t| {
+            log_add(
+                acc,
+                self.log_choose(k - s, t) + self.prefix[j][t] + self.suffix[j + 1][k - s - t],
+            )
+        });
+        self.log_choose(k, s) + others - self.prefix[m][k]
+    }
+
+    /// The mean number of robots target j gets.
+    fn mean_size(&self, j: usize) -> f64 {
+        (self.demands[j]..=self.k)
+            .map(|s| s as f64 * self.log_p_size(j, s).exp())
+            .sum()
+    }
+
+    fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> Assignment {
+        let mut order: Vec<usize> = (0..self.k).collect();
+        order.shuffle(rng);
+        let mut targets = vec![0usize; self.k];
+        let (mut left, mut next) = (self.k, 0usize);
+        let mut later: usize = self.demands.iter().sum();
+        for (j, &need) in self.demands.iter().enumerate() {
+            later -= need;
+            // P(s) = C(left, s) · suffix[j + 1][left − s] / suffix[j][left] for
+            // need ≤ s ≤ left − later; rounding leftovers fall on the largest size.
+            let largest = left - later;
+            let mut size = largest;
+            let mut u: f64 = rng.random();
+            for s in need..largest {
+                let p = (self.log_choose(left, s) + self.suffix[j + 1][left - s]
+                    - self.suffix[j][left])
+                    .exp();
+                if u < p {
+                    size = s;
+                    break;
+                }
+                u -= p;
+            }
+            for &robot in &order[next..next + size] {
+                targets[robot] = j;
+            }
+            next += size;
+            left -= size;
+        }
+        Assignment::new(targets)
+    }
+}
+
 fn log_add(a: f64, b: f64) -> f64 {
     if a == f64::NEG_INFINITY {
         return b;
@@ -139,13 +267,21 @@ pub fn random_assignment(inst: &Instance, seed: u64) -> Result<Assignment> {
 ///
 /// Relabelling the targets maps arrangements onto arrangements, so every robot is equally
 /// likely to go to each target; for K = M this is Hoeffding's mean.
+///
+/// With demands, robots are still alike, so robot i goes to target j with probability
+/// E[robots of j] / K, and the mean robots of j comes from the same counts as the draw.
 pub fn expected_random_cost(inst: &Instance) -> Result<f64> {
-    if inst.demands().is_some() {
-        return Err(AssignError::DemandsNotSupported {
-            operation: "the expected random cost",
-        });
-    }
     inst.check_cover()?;
-    let total: f64 = inst.distance_matrix().iter().sum();
-    Ok(total / inst.num_targets() as f64)
+    let (k, m) = (inst.num_robots(), inst.num_targets());
+    let d = inst.distance_matrix();
+    let column = |j: usize| (0..k).map(|i| d[i * m + j]).sum::<f64>();
+    match inst.demands() {
+        None => Ok(d.iter().sum::<f64>() / m as f64),
+        Some(demands) => {
+            let counts = DemandCounts::new(k, demands);
+            Ok((0..m)
+                .map(|j| counts.mean_size(j) / k as f64 * column(j))
+                .sum())
+        }
+    }
 }

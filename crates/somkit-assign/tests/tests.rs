@@ -1,6 +1,7 @@
 //! Integration tests (one binary, so the crate links once).
 mod common;
 mod costs;
+mod demands;
 mod enumerate;
 mod exact;
 mod instance;

@@ -11,7 +11,7 @@ use somkit_assign::som::KNeuronParams;
 use somkit_assign::Instance;
 use somkit_io::csv::{CsvOptions, Header};
 use somkit_io::idx::IdxOptions;
-use somkit_io::{Dataset, Format, LoadErrorKind, LoadOptions};
+use somkit_io::{Dataset, Format, LoadError, LoadErrorKind, LoadOptions};
 
 /// Where the results go and how they are shown.
 #[derive(Args, Debug, Clone, Default)]
@@ -75,13 +75,40 @@ pub enum HeaderArg {
     No,
 }
 
+/// A data format named on the command line.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FormatArg {
+    /// Comma-separated text (another delimiter with --delimiter).
+    Csv,
+    /// Tab-separated text.
+    Tsv,
+    /// numpy's `.npy`.
+    Npy,
+    /// The IDX format of the MNIST database.
+    Idx,
+}
+
+/// Where the data are read from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Source {
+    /// A regular file, opened by name.
+    File,
+    /// Standard input (`-`), a pipe or a device: read once, to its end, into memory.
+    Stream,
+}
+
 /// A data file and how to read it.
 #[derive(Args, Debug, Clone, Default)]
 pub struct InputArgs {
     /// Data file: CSV (`.csv`, `.tsv`, also gzip), NPY (`.npy`, f32/f64) or IDX (MNIST
-    /// format, `*-ubyte`, `.idx`, `.gz`).
+    /// format, `*-ubyte`, `.idx`, `.gz`); `-` reads standard input, and a pipe such as
+    /// `<(zcat data.csv.gz)` is read too (give --format when the name does not tell it).
     #[arg(long, value_name = "FILE")]
     pub input: PathBuf,
+    /// The data's format, whatever the name says: csv, tsv, npy or idx (needed for `-`
+    /// and for pipes).
+    #[arg(long, value_enum, value_name = "FORMAT")]
+    pub format: Option<FormatArg>,
     /// CSV column holding the labels, by header name or 0-based index.
     #[arg(allow_negative_numbers = true, long, value_name = "COL")]
     pub labels: Option<String>,
@@ -107,6 +134,8 @@ pub struct InputArgs {
 #[derive(Debug, Clone)]
 pub struct InputSpec {
     pub path: PathBuf,
+    /// A file, or a stream read once.
+    pub source: Source,
     pub options: LoadOptions,
     /// IDX labels file, if any.
     pub label_file: Option<PathBuf>,
@@ -121,14 +150,20 @@ pub struct InputSpec {
 impl InputArgs {
     /// Checks the flags (file exists, format known, delimiter one byte).
     pub fn spec(&self) -> Result<InputSpec> {
-        check_input_file(&self.input)?;
-        let format = Format::from_path(&self.input).with_context(|| {
-            format!(
-                "cannot tell the format of {}: the name must end in .csv, .tsv, .npy, .idx, ubyte or .gz",
-                self.input.display()
-            )
-        })?;
-        let delimiter = delimiter(self.delimiter.as_deref(), &self.input)?;
+        let source = input_source(&self.input)?;
+        let format = match self.format {
+            Some(FormatArg::Csv | FormatArg::Tsv) => Format::Csv,
+            Some(FormatArg::Npy) => Format::Npy,
+            Some(FormatArg::Idx) => Format::Idx,
+            None => Format::from_path(&self.input).with_context(|| {
+                format!(
+                    "cannot tell the format of {}: the name must end in .csv, .tsv, .npy, .idx, ubyte or .gz, or give --format csv, tsv, npy or idx",
+                    self.input.display()
+                )
+            })?,
+        };
+        let tsv = self.format == Some(FormatArg::Tsv);
+        let delimiter = delimiter(self.delimiter.as_deref(), &self.input, tsv)?;
         let header = match self.header {
             HeaderArg::Auto => Header::Auto,
             HeaderArg::Yes => Header::Present,
@@ -157,10 +192,12 @@ impl InputArgs {
             }
         }
         let options = LoadOptions::new()
+            .format(format)
             .csv(csv)
             .idx(IdxOptions::new().scale_u8(!self.raw_bytes));
         Ok(InputSpec {
             path: self.input.clone(),
+            source,
             options,
             label_file: self.label_file.clone(),
             missing: MissingPolicy::allowing(self.allow_missing),
@@ -173,11 +210,12 @@ impl InputArgs {
 impl InputSpec {
     /// Loads the data (and labels); [`InputSpec::samples`] checks the values.
     pub fn load(&self) -> Result<Dataset> {
-        let loaded = match &self.label_file {
-            Some(labels) => {
+        let loaded = match (&self.label_file, self.source) {
+            (Some(labels), Source::File) => {
                 somkit_io::idx::load_labelled(&self.path, labels, self.options.idx_options())
             }
-            None => somkit_io::load(&self.path, &self.options),
+            (None, Source::File) => somkit_io::load(&self.path, &self.options),
+            (labels, Source::Stream) => self.read_stream(labels.as_deref()),
         };
         loaded.map_err(|e| {
             let first_line = matches!(e.kind(), LoadErrorKind::NotANumber { line: 1, .. });
@@ -193,6 +231,35 @@ impl InputSpec {
                 ""
             };
             anyhow::Error::new(e).context(format!("cannot load the data{hint}"))
+        })
+    }
+
+    /// Reads standard input or the pipe to its end, then its labels file, if any.
+    fn read_stream(&self, labels: Option<&Path>) -> somkit_io::Result<Dataset> {
+        let format = self.options.forced_format().unwrap_or(Format::Csv);
+        let data = if self.path == Path::new("-") {
+            somkit_io::read(std::io::stdin().lock(), format, &self.options)
+                .map_err(|e| e.in_file("standard input"))?
+        } else {
+            let file = std::fs::File::open(&self.path)
+                .map_err(|e| LoadError::new(LoadErrorKind::Io(e)).in_file(&self.path))?;
+            somkit_io::read(file, format, &self.options).map_err(|e| e.in_file(&self.path))?
+        };
+        let Some(labels) = labels else {
+            return Ok(data);
+        };
+        let rows = self.options.idx_options().row_range().cloned();
+        let names = somkit_io::idx::load_labels(labels, rows)?;
+        if names.len() != data.rows() {
+            return Err(LoadError::new(LoadErrorKind::IdxCountMismatch {
+                images: data.rows(),
+                labels: names.len(),
+                images_file: self.path.clone(),
+            })
+            .in_file(labels));
+        }
+        data.with_labels(names).map_err(|e| {
+            LoadError::new(LoadErrorKind::InvalidOption(e.to_string())).in_file(labels)
         })
     }
 
@@ -218,19 +285,29 @@ impl InputSpec {
     }
 }
 
-/// Refuses an input that is not a regular file, naming what it is: missing, a folder, or
-/// a pipe or device (the loaders read a file by name, and tell its format by its name).
-fn check_input_file(path: &Path) -> Result<()> {
+/// A number as a message shows it: in scientific notation when it is huge or tiny (so
+/// that 1e300 takes 6 characters, not 301), else as typed.
+pub fn short_number(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        x.to_string()
+    }
+}
+
+/// Where `path` is read from: a regular file, or a stream (`-`, a pipe, a device); a
+/// missing path or a folder is refused, named as what it is.
+fn input_source(path: &Path) -> Result<Source> {
+    if path == Path::new("-") {
+        return Ok(Source::Stream);
+    }
     match std::fs::metadata(path) {
-        Ok(m) if m.is_file() => Ok(()),
+        Ok(m) if m.is_file() => Ok(Source::File),
         Ok(m) if m.is_dir() => bail!(
             "input {} is a folder, not a file; give --input a data file",
             path.display()
         ),
-        Ok(_) => bail!(
-            "input {} is not a regular file (a pipe, a terminal or a device): somkit reads its data from a file, whose name tells the format; save the data to a file first, such as data.csv",
-            path.display()
-        ),
+        Ok(_) => Ok(Source::Stream),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
             bail!("input file {} does not exist", path.display())
         }
@@ -238,12 +315,12 @@ fn check_input_file(path: &Path) -> Result<()> {
     }
 }
 
-/// The CSV delimiter byte: `--delimiter` (one ASCII character, or `tab`), else a tab for a
-/// `.tsv` file and a comma for any other.
-fn delimiter(flag: Option<&str>, input: &Path) -> Result<u8> {
+/// The CSV delimiter byte: `--delimiter` (one ASCII character, or `tab`), else a tab for
+/// `--format tsv` or a `.tsv` file and a comma for any other.
+fn delimiter(flag: Option<&str>, input: &Path, tsv: bool) -> Result<u8> {
     let Some(d) = flag else {
         let name = input.to_string_lossy().to_ascii_lowercase();
-        let tsv = name.ends_with(".tsv") || name.ends_with(".tsv.gz");
+        let tsv = tsv || name.ends_with(".tsv") || name.ends_with(".tsv.gz");
         return Ok(if tsv { b'\t' } else { b',' });
     };
     match d {
@@ -298,7 +375,7 @@ impl InstanceArgs {
                     bail!(
                         "--side must be a positive number of at most 1e100 (the largest \
                          coordinate magnitude), not {}",
-                        self.side
+                        short_number(self.side)
                     );
                 }
                 Generator::new(k, m)

@@ -25,6 +25,80 @@ struct Fixed {
 
 const GOOD_CSV: &str = "r,g,b\n0.1,0.2,0.3\n0.4,0.5,0.6\n0.9,0.8,0.7\n0.2,0.9,0.4\n";
 
+/// Trains from standard input, maps through a FIFO, and compares with the same file read
+/// by name.
+fn d8_check(d: &Path) {
+    let file = write(d, "good.csv", GOOD_CSV);
+    let train = [
+        "train",
+        "--rows",
+        "2",
+        "--cols",
+        "2",
+        "--epochs",
+        "3",
+        "--no-pictures",
+    ];
+    let from_file = json_in(
+        d,
+        &[&train[..], &["--input", "good.csv", "--out", "a"]].concat(),
+    );
+    let piped = somkit()
+        .current_dir(d)
+        .args(train)
+        .args(["--json", "--quiet"])
+        .args(["--input", "-", "--format", "csv", "--out", "b"])
+        .write_stdin(std::fs::read(&file).unwrap())
+        .output()
+        .unwrap();
+    assert!(
+        piped.status.success(),
+        "{}",
+        String::from_utf8_lossy(&piped.stderr)
+    );
+    let piped = json(&piped.stdout);
+    assert_eq!(piped["quantization_error"], from_file["quantization_error"]);
+    assert_eq!(
+        std::fs::read(d.join("a/model.som")).unwrap(),
+        std::fs::read(d.join("b/model.som")).unwrap()
+    );
+    // A FIFO (what `<(…)` gives), with no format in its name.
+    let fifo = d.join("fifo");
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    let writer = {
+        let (fifo, text) = (fifo.clone(), GOOD_CSV.to_string());
+        std::thread::spawn(move || std::fs::write(fifo, text).unwrap())
+    };
+    let mapped = json_in(
+        d,
+        &[
+            "map",
+            "--model",
+            "a/model.som",
+            "--input",
+            "fifo",
+            "--format",
+            "csv",
+        ],
+    );
+    writer.join().unwrap();
+    assert_eq!(mapped["bmus"].as_array().unwrap().len(), 4, "{mapped}");
+    let line = run_error(
+        somkit()
+            .current_dir(d)
+            .args(["map", "--model", "a/model.som", "--input", "-"])
+            .write_stdin(""),
+    );
+    assert!(
+        line.contains("give --format csv, tsv, npy or idx"),
+        "{line}"
+    );
+}
+
 /// Runs `somkit args` in `dir` and returns its JSON (`--json --quiet` added).
 fn json_in(dir: &Path, args: &[&str]) -> serde_json::Value {
     run_json(somkit().current_dir(dir).args(args))
@@ -32,6 +106,13 @@ fn json_in(dir: &Path, args: &[&str]) -> serde_json::Value {
 
 fn fixed() -> Vec<Fixed> {
     vec![
+        Fixed {
+            test: "d8_standard_input_and_pipes_are_read",
+            input: "D8: there was no way to read the data from standard input or a pipe (`-`, `/dev/stdin`, a FIFO, `<(…)`)",
+            command: "somkit train --input - --format csv … < data.csv; somkit map --model m.som --input fifo --format csv",
+            now: "`--input -` reads standard input and a pipe or device is read to its end; `--format csv|tsv|npy|idx` names the format when the name does not tell it",
+            check: d8_check,
+        },
         Fixed {
             test: "d9_a_tsv_file_is_read_with_tabs",
             input: "D9: a `.tsv` file was read with commas",
@@ -66,16 +147,26 @@ fn fixed() -> Vec<Fixed> {
             },
         },
         Fixed {
-            test: "d13_assign_all_with_demands_leaves_out_random",
-            input: "D13: an instance with demands failed under the default `--method all` (the random baseline does not support demands)",
-            command: "somkit assign --instance d.json --out o",
-            now: "`all` runs the SOM and the exact solver, says on standard error that the random baseline is left out, and records it under `skipped`",
+            test: "d13_an_instance_with_demands_runs_every_method_and_enumerates",
+            input: "D13: an instance with demands failed under the default `--method all` and in `enumerate` (the random baseline did not support demands)",
+            command: "somkit assign --instance d.json --out o; somkit enumerate --instance d.json --out o2",
+            now: "the random baseline draws uniformly among the arrangements that meet the demands, so `all` runs exact, random and the SOM; `enumerate` walks every arrangement in which target j gets at least n_j robots",
             check: |d| {
                 write(d, "d.json", "{\"robots\": [[0, 0], [1, 1], [0.5, 0.2]], \"targets\": [[0.5, 0.5], [0.1, 0.9]], \"demands\": [2, 1]}\n");
                 let v = json_in(d, &["assign", "--instance", "d.json", "--out", "o"]);
                 let methods: Vec<&String> = v["methods"].as_object().unwrap().keys().collect();
-                assert_eq!(methods, ["exact", "som"]);
-                assert_eq!(v["skipped"]["random"], "the random baseline does not support target demands");
+                assert_eq!(methods, ["exact", "random", "som"]);
+                for (name, m) in v["methods"].as_object().unwrap() {
+                    let targets: Vec<u64> = serde_json::from_value(m["assignment"].clone()).unwrap();
+                    assert_eq!(targets.iter().filter(|&&t| t == 0).count(), 2, "{name}: {m}");
+                }
+                assert!(v.get("skipped").is_none(), "{v}");
+                // Target 0 takes two of the three robots: 3 arrangements.
+                let e = json_in(d, &["enumerate", "--instance", "d.json", "--out", "o2"]);
+                assert_eq!(e["count"], 3, "{e}");
+                assert_eq!(e["optimum"]["cheaper"], 0);
+                let ad = &e["anderson_darling"];
+                assert!(ad["reading"].as_str().unwrap().starts_with("not run: the test needs at least 3"), "{ad}");
             },
         },
         Fixed {
@@ -211,9 +302,10 @@ macro_rules! fixed_tests {
 }
 
 fixed_tests! {
+    d8_standard_input_and_pipes_are_read
     d9_a_tsv_file_is_read_with_tabs
     d12_enumerate_with_too_few_arrangements_reports_without_the_test
-    d13_assign_all_with_demands_leaves_out_random
+    d13_an_instance_with_demands_runs_every_method_and_enumerates
     d14_a_second_run_into_a_busy_folder_is_refused_at_once
     d15_simulate_with_frames_0_keeps_no_frames
     d17_a_later_run_removes_the_stale_files_of_the_earlier_one

@@ -529,10 +529,9 @@ case_tests! {
     d3_a_scenario_beyond_the_coordinate_bound_is_refused_before_it_runs
     d7_pca_memory_refusal_names_the_covariance_and_the_way_out
     d8_a_folder_as_input_is_named_a_folder
-    d8_a_device_as_input_is_named_not_a_file
+    d8_a_device_as_input_without_a_format_is_asked_for_one
     d10_npy_labels_say_where_labels_can_come_from
     d11_float_idx_names_raw_bytes
-    d13_enumerate_with_demands_says_why_and_what_to_do
     d15_simulate_checks_the_memory_of_max_steps
     d16_bounds_must_contain_a_walking_target
     d16_a_huge_random_walk_step_is_refused
@@ -540,6 +539,7 @@ case_tests! {
     d16_a_far_away_waypoint_is_refused
     d18_an_unusable_output_folder_is_found_before_training
     d19_a_huge_bad_field_is_cut_in_the_message
+    d19_a_huge_number_is_shown_short_in_the_message
     d20a_a_point_of_three_numbers_is_named
     d20c_a_multibyte_delimiter_is_named
     d20d_a_negative_tau_gets_the_real_message

@@ -89,12 +89,12 @@ pub fn cases() -> Vec<Case> {
             message: "somkit: error: input d.csv is a folder, not a file; give --input a data file",
         },
         Case {
-            test: "d8_a_device_as_input_is_named_not_a_file",
-            input: "D8: a device or pipe as the input (`/dev/null`; the same for `/dev/stdin`, a FIFO, `<(…)`)",
+            test: "d8_a_device_as_input_without_a_format_is_asked_for_one",
+            input: "D8: a device or pipe whose name tells no format (`/dev/null`; the same for `/dev/stdin`, a FIFO, `<(…)`)",
             fixture: |_| {},
             args: &["train", "--input", "/dev/null", "--rows", "2", "--cols", "2", "--out", "out"],
             code: 1,
-            message: "somkit: error: input /dev/null is not a regular file (a pipe, a terminal or a device): somkit reads its data from a file, whose name tells the format; save the data to a file first, such as data.csv",
+            message: "somkit: error: cannot tell the format of /dev/null: the name must end in .csv, .tsv, .npy, .idx, ubyte or .gz, or give --format csv, tsv, npy or idx",
         },
         Case {
             test: "d10_npy_labels_say_where_labels_can_come_from",
@@ -117,14 +117,6 @@ pub fn cases() -> Vec<Case> {
             args: &["train", "--input", "float-idx2-ubyte", "--rows", "2", "--cols", "2", "--out", "out"],
             code: 1,
             message: "somkit: error: cannot load the data (give --raw-bytes to load the values as they are, unscaled): float-idx2-ubyte: scaling to [0, 1] applies to u8 data only, but the file holds f32",
-        },
-        Case {
-            test: "d13_enumerate_with_demands_says_why_and_what_to_do",
-            input: "D13: `enumerate` of an instance with demands",
-            fixture: |d| drop(write(d, "d.json", "{\"robots\": [[0, 0], [1, 1], [0.5, 0.2]], \"targets\": [[0.5, 0.5], [0.1, 0.9]], \"demands\": [2, 1]}\n")),
-            args: &["enumerate", "--instance", "d.json", "--out", "out"],
-            code: 1,
-            message: "somkit: error: cannot enumerate an instance with target demands: an arrangement gives every target at least one robot, and the enumeration does not count demands; leave out \"demands\" to enumerate the instance, or solve it with `somkit assign --method exact`",
         },
         Case {
             test: "d15_simulate_checks_the_memory_of_max_steps",
@@ -181,6 +173,14 @@ pub fn cases() -> Vec<Case> {
             args: &["train", "--input", "l.csv", "--rows", "1", "--cols", "1", "--out", "out"],
             code: 1,
             message: "somkit: error: cannot load the data: l.csv: line 2, column 1 (\"x\"): \"111111111111111111111111111111111111111111111111111111111111\"… (100000 characters) is not a finite f32 (infinite or out of range)",
+        },
+        Case {
+            test: "d19_a_huge_number_is_shown_short_in_the_message",
+            input: "D19: `--side 1e300` (beyond the coordinate bound)",
+            fixture: |_| {},
+            args: &["assign", "--random", "3", "3", "--side", "1e300", "--out", "out"],
+            code: 1,
+            message: "somkit: error: --side must be a positive number of at most 1e100 (the largest coordinate magnitude), not 1e300",
         },
         Case {
             test: "d20a_a_point_of_three_numbers_is_named",

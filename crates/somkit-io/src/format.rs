@@ -1,12 +1,15 @@
 //! Choosing a loader from a file name.
 
+use std::io::{Cursor, Read};
 use std::ops::Range;
 use std::path::Path;
+
+use flate2::bufread::MultiGzDecoder;
 
 use crate::csv::{self, CsvOptions};
 use crate::dataset::Dataset;
 use crate::error::{LoadError, LoadErrorKind, Result};
-use crate::idx::{self, IdxOptions};
+use crate::idx::{self, IdxOptions, GZIP_MAGIC};
 use crate::npy::{self, NpyOptions};
 
 /// A dataset file format.
@@ -155,5 +158,30 @@ pub fn load(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Dataset> {
             npy::load(path, &options.npy)
         }
         Format::Idx => idx::load(path, &options.idx),
+    }
+}
+
+/// Reads a dataset of `format` from a stream that cannot be opened by name or sought, such
+/// as standard input or a pipe: the stream is read to its end into memory, then parsed as
+/// [`load`] parses a file of that format (gzip-compressed CSV and IDX included).
+///
+/// ```
+/// use somkit_io::{read, Format, LoadOptions};
+/// let data = read("x,y\n1,2\n3,4\n".as_bytes(), Format::Csv, &LoadOptions::new())?;
+/// assert_eq!((data.rows(), data.dim()), (2, 2));
+/// # Ok::<(), somkit_io::LoadError>(())
+/// ```
+pub fn read(mut reader: impl Read, format: Format, options: &LoadOptions) -> Result<Dataset> {
+    let mut bytes = Vec::new();
+    reader
+        .read_to_end(&mut bytes)
+        .map_err(|e| LoadError::new(LoadErrorKind::Io(e)))?;
+    let gzip = bytes.starts_with(&GZIP_MAGIC);
+    match format {
+        Format::Csv if gzip => csv::read_from(MultiGzDecoder::new(&bytes[..]), &options.csv),
+        Format::Csv => csv::read_from(&bytes[..], &options.csv),
+        Format::Npy if gzip => Err(LoadError::new(LoadErrorKind::CompressedNpy)),
+        Format::Npy => npy::read_from(Cursor::new(bytes), &options.npy),
+        Format::Idx => idx::read_from(Cursor::new(bytes), &options.idx),
     }
 }

@@ -37,4 +37,4 @@ mod range;
 
 pub use dataset::{Dataset, DatasetParts};
 pub use error::{DatasetError, LoadError, LoadErrorKind, Result, WriteError};
-pub use format::{load, Format, LoadOptions};
+pub use format::{load, read, Format, LoadOptions};

@@ -207,9 +207,12 @@ def som(
     )
 
 
-def random(robots, targets, seed: int = 0) -> RandomResult:
-    """A uniformly random arrangement (seeded) and the expected random cost."""
-    d = _native.assign_random(robots, targets, seed)
+def random(robots, targets, seed: int = 0,
+           demands: Optional[Sequence[int]] = None) -> RandomResult:
+    """A uniformly random arrangement (seeded) and the expected random cost; with
+    ``demands``, uniform among the arrangements that give target j at least ``demands[j]``
+    robots."""
+    d = _native.assign_random(robots, targets, seed, _demands(demands))
     return RandomResult(**d)
 
 
@@ -221,14 +224,17 @@ def enumerate(
     range: Optional[Tuple[float, float]] = None,
     queries: Sequence[Sequence[int]] = (),
     limit: Optional[int] = None,
+    demands: Optional[Sequence[int]] = None,
 ) -> Enumeration:
     """Every arrangement, streamed: exact count, min, max, mean, variance, a histogram over
     ``range`` (default: the exact min to max) and the rank of each assignment in
-    ``queries``. Refuses before starting when there are more than ``limit`` arrangements
-    (default 10⁹, about five seconds on two cores)."""
+    ``queries``. With ``demands``, the arrangements give target j at least ``demands[j]``
+    robots (visited one by one, several times slower). Refuses before starting when there
+    are more than ``limit`` arrangements (default 10⁹, about five seconds on two cores
+    without demands)."""
     qs = [[int(t) for t in q] for q in queries]
     d = _native.assign_enumerate(robots, targets, bins=bins, range=range, queries=qs,
-                                 limit=limit)
+                                 limit=limit, demands=_demands(demands))
     h = d.pop("histogram")
     ranks = [Rank(**r) for r in d.pop("ranks")]
     return Enumeration(histogram=Histogram(**h), ranks=ranks, **d)

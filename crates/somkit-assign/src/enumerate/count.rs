@@ -54,6 +54,54 @@ pub fn arrangement_count(k: usize, m: usize) -> Option<u128> {
     stirling2(k, m)?.checked_mul(factorial(m)?)
 }
 
+/// The number of arrangements when target j needs at least `demands[j]` robots: maps of K
+/// robots onto the targets giving target j at least n_j of them, or `None` when it exceeds
+/// `u128`. With every demand 1 it is [`arrangement_count`].
+///
+/// ```
+/// use somkit_assign::enumerate::{arrangement_count, arrangement_count_with_demands};
+/// // 3 robots, target 0 needs 2 and target 1 needs 1: choose target 1's robot.
+/// assert_eq!(arrangement_count_with_demands(3, &[2, 1]), Some(3));
+/// assert_eq!(arrangement_count_with_demands(6, &[1, 1, 1]), arrangement_count(6, 3));
+/// assert_eq!(arrangement_count_with_demands(2, &[2, 1]), Some(0));
+/// ```
+pub fn arrangement_count_with_demands(k: usize, demands: &[usize]) -> Option<u128> {
+    let total: usize = demands.iter().sum();
+    if total > k {
+        return Some(0);
+    }
+    // ways[r]: maps of r labelled robots onto the targets seen so far that meet their
+    // demands. Only r ≤ k − (demands still to come) can lead to a full arrangement, and each
+    // such value is at most the final count, so an overflow there means the count overflows.
+    let mut ways = vec![0u128; k + 1];
+    ways[0] = 1;
+    let mut later = total;
+    for &need in demands {
+        later -= need;
+        let mut next = vec![0u128; k + 1];
+        for (r, slot) in next.iter_mut().enumerate().take(k - later + 1) {
+            for s in need..=r {
+                if ways[r - s] == 0 {
+                    continue;
+                }
+                let term = binomial(r, s)?.checked_mul(ways[r - s])?;
+                *slot = slot.checked_add(term)?;
+            }
+        }
+        ways = next;
+    }
+    Some(ways[k])
+}
+
+/// The binomial coefficient C(n, k), or `None` when it exceeds `u128`.
+fn binomial(n: usize, k: usize) -> Option<u128> {
+    let k = k.min(n - k);
+    (0..k as u128).try_fold(1u128, |acc, i| {
+        // acc · (n − i) / (i + 1) is exact: acc = C(n, i) and C(n, i + 1) is an integer.
+        Some(acc.checked_mul(n as u128 - i)? / (i + 1))
+    })
+}
+
 /// Number of completions of restricted growth strings: `w[rem][b]` is the number of ways to
 /// fill `rem` more positions when `b` blocks are in use so that exactly `m` blocks are used
 /// at the end (saturating at `u128::MAX`).

@@ -1,11 +1,13 @@
 //! Every arrangement, enumerated: exact count, min, max, mean, standard deviation, a
 //! histogram and the rank of given assignments, in one streaming parallel pass.
 //!
-//! An arrangement gives each robot one target and every target at least one robot; there
-//! are M!·S(K, M) of them ([`arrangement_count`]). They are visited as set partitions of the
-//! robots into M blocks times permutations of the targets over the blocks; the
-//! permutations are walked in Heap's order with an O(1) cost update per step, so nothing
-//! is materialised. The work is split over rayon threads by fixed ranges and merged in
+//! An arrangement gives each robot one target and every target at least one robot (at least
+//! n_j robots when the instance has demands); there are M!·S(K, M) of them
+//! ([`arrangement_count`], [`arrangement_count_with_demands`]). Without demands they are
+//! visited as set partitions of the robots into M blocks times permutations of the targets
+//! over the blocks; the permutations are walked in Heap's order with an O(1) cost update
+//! per step, so nothing is materialised. With demands, a depth-first walk visits them one
+//! by one (`demands.rs`). The work is split over rayon threads by fixed ranges and merged in
 //! order, so the result does not depend on the number of threads.
 //!
 //! **Exact arithmetic.** Distances are rounded once to integers of a fixed resolution
@@ -16,9 +18,10 @@
 //! minimum and maximum (two assignment problems) unless one is given.
 
 mod count;
+mod demands;
 mod kernel;
 
-pub use count::{arrangement_count, factorial, stirling2};
+pub use count::{arrangement_count, arrangement_count_with_demands, factorial, stirling2};
 
 use rayon::prelude::*;
 
@@ -27,6 +30,7 @@ use crate::error::{AssignError, Result};
 use crate::exact;
 use crate::instance::Instance;
 use count::{next_partition, PartitionTable};
+use demands::{DemandWalk, Tally};
 use kernel::{
     run_block, Accumulator, Binning, BlockContext, HeapTable, Position, LANES, MAX_BLOCK, STRIDE,
 };
@@ -185,7 +189,7 @@ impl Rank {
 /// The result of an enumeration.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Enumeration {
-    /// Number of arrangements, M!·S(K, M).
+    /// Number of arrangements, M!·S(K, M) without demands.
     pub count: u128,
     /// Smallest cost.
     pub min: f64,
@@ -223,17 +227,12 @@ struct Plan {
     items: u64,
 }
 
-impl Plan {
-    fn quantized_cost(&self, a: &Assignment) -> i64 {
-        a.targets()
-            .iter()
-            .enumerate()
-            .map(|(i, &j)| self.q[i * self.n + j])
-            .sum()
-    }
-}
-
-/// Enumerates every arrangement of an instance without demands (K ≥ M).
+/// Enumerates every arrangement of an instance (K ≥ M; with demands, K ≥ Σ n_j and target
+/// j gets at least n_j robots).
+///
+/// Without demands the arrangements are walked in blocks with an O(1) update each; with
+/// demands they are visited one by one (several times slower per arrangement), with the
+/// same exact totals.
 ///
 /// Refuses, before starting, when there are more than `opts.limit` arrangements.
 ///
@@ -248,16 +247,14 @@ impl Plan {
 /// # Ok::<(), somkit_assign::AssignError>(())
 /// ```
 pub fn enumerate(inst: &Instance, opts: &EnumerationOptions) -> Result<Enumeration> {
-    if inst.demands().is_some() {
-        return Err(AssignError::DemandsNotSupported {
-            operation: "enumeration",
-        });
-    }
     inst.check_cover()?;
     opts.check()?;
     let k = inst.num_robots();
     let n = inst.num_targets();
-    let count = arrangement_count(k, n);
+    let count = match inst.demands() {
+        Some(d) => arrangement_count_with_demands(k, d),
+        None => arrangement_count(k, n),
+    };
     let limit = opts.limit.min(u64::MAX as u128);
     match count {
         Some(c) if c <= limit => {}
@@ -288,7 +285,69 @@ pub fn enumerate(inst: &Instance, opts: &EnumerationOptions) -> Result<Enumerati
     };
     let q: Vec<i64> = d.iter().map(|&x| (x * scale).round() as i64).collect();
     let shift = (q.iter().map(|&x| x as i128).sum::<i128>() / n as i128) as i64;
+    let quantized_cost = |a: &Assignment| -> i64 {
+        a.targets()
+            .iter()
+            .enumerate()
+            .map(|(i, &j)| q[i * n + j])
+            .sum()
+    };
 
+    // Rounding moves a cost by at most K/2 units: costs within K units of a query's are
+    // counted as equal to it.
+    let queries: Vec<(i64, i64)> = opts
+        .queries
+        .iter()
+        .map(|a| {
+            let c = quantized_cost(a);
+            (c - k as i64, c + k as i64)
+        })
+        .collect();
+    let (qlo, qhi) = match opts.range {
+        Some((lo, hi)) => ((lo * scale).floor() as i64, (hi * scale).ceil() as i64),
+        None => {
+            let lo = quantized_cost(&exact::solve(inst)?.assignment);
+            let hi = quantized_cost(&exact::solve_max(inst)?.assignment);
+            (lo - k as i64, hi + k as i64)
+        }
+    };
+    let binning = Binning::new(qlo, qhi - qlo, opts.bins);
+    let tally = match inst.demands() {
+        Some(demands) => DemandWalk {
+            k,
+            n,
+            q: &q,
+            demands,
+            binning,
+            shift,
+            queries: &queries,
+        }
+        .run(opts.parallel),
+        None => block_walk(k, n, q.clone(), binning, shift, &queries, opts),
+    };
+    debug_assert_eq!(tally.count as u128, count);
+    Ok(summarise(
+        inst,
+        opts,
+        tally,
+        1.0 / scale,
+        shift,
+        (qlo, qhi),
+        count,
+    ))
+}
+
+/// Visits the arrangements of an instance without demands as set partitions times
+/// permutations of the targets, a block of up to [`MAX_BLOCK`] positions at a time.
+fn block_walk(
+    k: usize,
+    n: usize,
+    q: Vec<i64>,
+    binning: Binning,
+    shift: i64,
+    queries: &[(i64, i64)],
+    opts: &EnumerationOptions,
+) -> Tally {
     let block = n.min(MAX_BLOCK);
     let table = HeapTable::new(block);
     let mut radix_mult = vec![1u64; n - block];
@@ -310,39 +369,17 @@ pub fn enumerate(inst: &Instance, opts: &EnumerationOptions) -> Result<Enumerati
         k,
         n,
         q,
-
         block,
         prefixes,
         radix_mult,
         partitions: PartitionTable::new(k, n),
         items: s * prefixes,
     };
-
-    // Rounding moves a cost by at most K/2 units: costs within K units of a query's are
-    // counted as equal to it.
-    let queries: Vec<(i64, i64)> = opts
-        .queries
-        .iter()
-        .map(|a| {
-            let q = plan.quantized_cost(a);
-            (q - k as i64, q + k as i64)
-        })
-        .collect();
-    let (qlo, qhi) = match opts.range {
-        Some((lo, hi)) => ((lo * scale).floor() as i64, (hi * scale).ceil() as i64),
-        None => {
-            let lo = plan.quantized_cost(&exact::solve(inst)?.assignment);
-            let hi = plan.quantized_cost(&exact::solve_max(inst)?.assignment);
-            (lo - k as i64, hi + k as i64)
-        }
-    };
-    let range = qhi - qlo;
-    let binning = Binning::new(qlo, range, opts.bins);
     let ctx = BlockContext {
         table: &table,
         binning,
         shift,
-        queries: &queries,
+        queries,
     };
 
     let per_block = (table.deltas.len() + 1) as u64;
@@ -362,22 +399,42 @@ pub fn enumerate(inst: &Instance, opts: &EnumerationOptions) -> Result<Enumerati
     } else {
         (0..chunks).fold(new_acc(), run_chunk)
     };
-    debug_assert_eq!(acc.count as u128, count);
-
-    let res = 1.0 / scale;
-    let cnt = acc.count as f64;
-    let mean_y = acc.sum as f64 / cnt;
-    let variance = ((acc.sum_sq as f64 / cnt - mean_y * mean_y).max(0.0)) * res * res;
     let width = opts.bins + 2;
-    let slots: Vec<u64> = (0..width)
-        .map(|s| (0..LANES).map(|l| acc.slots[l * width + s]).sum())
-        .collect();
+    Tally {
+        count: acc.count,
+        sum: acc.sum,
+        sum_sq: acc.sum_sq,
+        min: acc.min,
+        max: acc.max,
+        argmin: reconstruct(&plan, &table, acc.argmin).targets().to_vec(),
+        argmax: reconstruct(&plan, &table, acc.argmax).targets().to_vec(),
+        slots: (0..width)
+            .map(|s| (0..LANES).map(|l| acc.slots[l * width + s]).sum())
+            .collect(),
+        cheaper: acc.cheaper,
+        equal: acc.equal,
+    }
+}
+
+/// The enumeration's figures from its exact totals; `res` is the cost of one integer unit.
+fn summarise(
+    inst: &Instance,
+    opts: &EnumerationOptions,
+    tally: Tally,
+    res: f64,
+    shift: i64,
+    (qlo, qhi): (i64, i64),
+    count: u128,
+) -> Enumeration {
+    let cnt = tally.count as f64;
+    let mean_y = tally.sum as f64 / cnt;
+    let variance = ((tally.sum_sq as f64 / cnt - mean_y * mean_y).max(0.0)) * res * res;
     let histogram = Histogram {
         lo: qlo as f64 * res,
         hi: (qhi + 1) as f64 * res,
-        counts: slots[1..=opts.bins].to_vec(),
-        underflow: slots[0],
-        overflow: slots[opts.bins + 1],
+        counts: tally.slots[1..=opts.bins].to_vec(),
+        underflow: tally.slots[0],
+        overflow: tally.slots[opts.bins + 1],
     };
     let ranks = opts
         .queries
@@ -386,24 +443,24 @@ pub fn enumerate(inst: &Instance, opts: &EnumerationOptions) -> Result<Enumerati
         .map(|(i, a)| Rank {
             assignment: a.clone(),
             cost: a.cost(inst),
-            cheaper: acc.cheaper[i],
-            equal: acc.equal[i] - acc.cheaper[i],
+            cheaper: tally.cheaper[i],
+            equal: tally.equal[i] - tally.cheaper[i],
             count,
         })
         .collect();
-    Ok(Enumeration {
+    Enumeration {
         count,
-        min: acc.min as f64 * res,
-        max: acc.max as f64 * res,
+        min: tally.min as f64 * res,
+        max: tally.max as f64 * res,
         mean: (shift as f64 + mean_y) * res,
         variance,
         std_dev: variance.sqrt(),
-        argmin: reconstruct(&plan, &table, acc.argmin),
-        argmax: reconstruct(&plan, &table, acc.argmax),
+        argmin: Assignment::new(tally.argmin),
+        argmax: Assignment::new(tally.argmax),
         histogram,
         ranks,
         resolution: res,
-    })
+    }
 }
 
 /// Block-level cost matrix: entry (b, t) is the cost of giving target t to every robot of
@@ -502,14 +559,10 @@ fn reconstruct(plan: &Plan, table: &HeapTable, at: Position) -> Assignment {
 /// # Ok::<(), somkit_assign::AssignError>(())
 /// ```
 pub fn all_costs(inst: &Instance, limit: u128) -> Result<Vec<f64>> {
-    if inst.demands().is_some() {
-        return Err(AssignError::DemandsNotSupported {
-            operation: "all_costs",
-        });
-    }
     inst.check_cover()?;
     let (k, m) = (inst.num_robots(), inst.num_targets());
-    let count = arrangement_count(k, m);
+    let demands: Vec<usize> = (0..m).map(|j| inst.demand(j)).collect();
+    let count = arrangement_count_with_demands(k, &demands);
     match count {
         Some(c) if c <= limit => {}
         _ => {
@@ -519,47 +572,40 @@ pub fn all_costs(inst: &Instance, limit: u128) -> Result<Vec<f64>> {
             })
         }
     }
-    let d = inst.distance_matrix();
-    let mut out = Vec::with_capacity(count.unwrap_or(0) as usize);
-    let mut counts = vec![0usize; m];
-    // Depth-first over robots; a branch is cut when the robots left cannot cover the
-    // targets still uncovered.
-    #[allow(clippy::too_many_arguments)]
-    fn rec(
-        i: usize,
+    struct Walk<'a> {
+        d: &'a [f64],
         k: usize,
         m: usize,
-        d: &[f64],
-        counts: &mut [usize],
-        uncovered: usize,
-        cost: f64,
-        out: &mut Vec<f64>,
-    ) {
-        if i == k {
-            if uncovered == 0 {
-                out.push(cost);
+        demands: &'a [usize],
+        counts: Vec<usize>,
+        out: Vec<f64>,
+    }
+    // Depth-first over robots, in the order `enumerate` visits them; a branch is cut when
+    // the robots left cannot meet the demands still open.
+    fn step(w: &mut Walk<'_>, i: usize, cost: f64, open: usize) {
+        if i == w.k {
+            w.out.push(cost);
+            return;
+        }
+        for j in 0..w.m {
+            let open_after = open - usize::from(w.counts[j] < w.demands[j]);
+            if w.k - i - 1 < open_after {
+                continue;
             }
-            return;
-        }
-        if k - i < uncovered {
-            return;
-        }
-        for j in 0..m {
-            let newly = usize::from(counts[j] == 0);
-            counts[j] += 1;
-            rec(
-                i + 1,
-                k,
-                m,
-                d,
-                counts,
-                uncovered - newly,
-                cost + d[i * m + j],
-                out,
-            );
-            counts[j] -= 1;
+            w.counts[j] += 1;
+            step(w, i + 1, cost + w.d[i * w.m + j], open_after);
+            w.counts[j] -= 1;
         }
     }
-    rec(0, k, m, &d, &mut counts, m, 0.0, &mut out);
-    Ok(out)
+    let d = inst.distance_matrix();
+    let mut w = Walk {
+        d: &d,
+        k,
+        m,
+        demands: &demands,
+        counts: vec![0; m],
+        out: Vec::with_capacity(count.unwrap_or(0) as usize),
+    };
+    step(&mut w, 0, 0.0, demands.iter().sum());
+    Ok(w.out)
 }

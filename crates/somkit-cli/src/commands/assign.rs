@@ -52,14 +52,11 @@ pub fn run(args: AssignArgs) -> Result<()> {
         .context("the instance cannot be solved with one target per robot")?;
     let som = KNeuronSom::new(params)?;
     let progress = Progress::new(args.common.output.quiet);
-    let methods = methods_for(args.method, &inst)?;
+    let methods = args.method.expand();
     let out = OutDir::new(args.common.out_dir("out/assign"), args.common.output.svg);
     out.begin("assign")?;
     if methods.contains(&Method::Exact) {
         check_exact_memory(inst.num_robots(), args.memory_limit)?;
-    }
-    if methods.len() < args.method.expand().len() {
-        progress.note(format!("note: {RANDOM_WITH_DEMANDS}: it is left out"));
     }
     let solved: Vec<Solved> = methods
         .iter()
@@ -84,10 +81,7 @@ pub fn run(args: AssignArgs) -> Result<()> {
             &title,
         )?);
     }
-    let mut obj = result_json(&inst, &solved, optimum, pictures)?;
-    if methods.len() < args.method.expand().len() {
-        obj["skipped"] = json!({ "random": RANDOM_WITH_DEMANDS });
-    }
+    let obj = result_json(&inst, &solved, optimum, pictures)?;
     out.write_json("result.json", &obj)?;
     out.commit()?;
     if args.common.output.json {
@@ -127,27 +121,6 @@ fn result_json(
     );
     obj.insert("files".into(), json!(pictures));
     Ok(Value::Object(obj))
-}
-
-/// Why an instance with demands has no random arrangement.
-const RANDOM_WITH_DEMANDS: &str = "the random baseline does not support target demands";
-
-/// The methods `method` runs on `inst`: `all` leaves out the random baseline when the
-/// instance has demands (it does not support them); `random` alone refuses them.
-fn methods_for(method: Method, inst: &Instance) -> Result<Vec<Method>> {
-    if inst.demands().is_none() {
-        return Ok(method.expand());
-    }
-    if method == Method::Random {
-        anyhow::bail!(
-            "{RANDOM_WITH_DEMANDS}: give --method som, exact or all, or leave out \"demands\" from the instance"
-        );
-    }
-    Ok(method
-        .expand()
-        .into_iter()
-        .filter(|&m| m != Method::Random)
-        .collect())
 }
 
 /// One row per method, with its gap to the optimum.

@@ -7,11 +7,17 @@ use std::ops::Range;
 use anyhow::{Context, Result};
 use somkit_io::{csv, idx, npy, Dataset, Format};
 
-use crate::args::InputSpec;
+use crate::args::{InputSpec, Source};
 
 /// The rows of the data file, without loading them.
 pub fn count_rows(input: &InputSpec) -> Result<usize> {
     let path = &input.path;
+    if input.source == Source::Stream {
+        anyhow::bail!(
+            "--distributed reads the data by name on every process, and {} is standard input or a pipe: give --input a file",
+            path.display()
+        );
+    }
     let format = input
         .options
         .forced_format()

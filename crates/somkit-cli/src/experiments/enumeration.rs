@@ -8,10 +8,10 @@ use anyhow::{Context, Result};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
-use somkit_assign::enumerate::{arrangement_count, enumerate, Enumeration, EnumerationOptions};
+use somkit_assign::enumerate::{all_costs, enumerate, Enumeration, EnumerationOptions};
 use somkit_assign::random::{random_assignment, RandomAssigner};
 use somkit_assign::som::{KNeuronParams, KNeuronSom};
-use somkit_assign::{exact, stats, Assignment, Instance};
+use somkit_assign::{exact, stats, AssignError, Assignment, Instance};
 use somkit_viz::{draw_histogram, draw_qq, HistogramOptions, Marker, QqOptions};
 
 use crate::output::OutDir;
@@ -108,51 +108,6 @@ pub struct EnumerationSummary {
     pub qq: Vec<(f64, f64)>,
 }
 
-/// Every arrangement's cost when there are at most `limit` of them (a depth-first walk
-/// that gives each robot a target and prunes branches that cannot cover every target).
-pub fn all_costs(inst: &Instance, limit: u128) -> Option<Vec<f64>> {
-    let (k, m) = (inst.num_robots(), inst.num_targets());
-    let count = arrangement_count(k, m)?;
-    if count > limit || k < m {
-        return None;
-    }
-    struct Walk<'a> {
-        d: &'a [f64],
-        k: usize,
-        m: usize,
-        cover: Vec<usize>,
-        out: Vec<f64>,
-    }
-    fn step(w: &mut Walk<'_>, i: usize, cost: f64, uncovered: usize) {
-        if i == w.k {
-            if uncovered == 0 {
-                w.out.push(cost);
-            }
-            return;
-        }
-        let remaining = w.k - i;
-        for j in 0..w.m {
-            if remaining == uncovered && w.cover[j] > 0 {
-                continue;
-            }
-            w.cover[j] += 1;
-            let newly = usize::from(w.cover[j] == 1);
-            step(w, i + 1, cost + w.d[i * w.m + j], uncovered - newly);
-            w.cover[j] -= 1;
-        }
-    }
-    let d = inst.distance_matrix();
-    let mut w = Walk {
-        d: &d,
-        k,
-        m,
-        cover: vec![0; m],
-        out: Vec::with_capacity(count as usize),
-    };
-    step(&mut w, 0, 0.0, m);
-    Some(w.out)
-}
-
 /// Enumerates the instance and ranks the optimum, the SOM and a random arrangement.
 pub fn analyse(
     inst: &Instance,
@@ -229,11 +184,15 @@ struct TestedCosts {
 /// Every arrangement's cost up to [`POPULATION_LIMIT`] arrangements, else a seeded random
 /// sample of [`SAMPLE_SIZE`].
 fn tested_costs(inst: &Instance, seed: u64) -> Result<TestedCosts> {
-    if let Some(values) = all_costs(inst, POPULATION_LIMIT) {
-        return Ok(TestedCosts {
-            values,
-            what: "every arrangement".to_string(),
-        });
+    match all_costs(inst, POPULATION_LIMIT) {
+        Ok(values) => {
+            return Ok(TestedCosts {
+                values,
+                what: "every arrangement".to_string(),
+            })
+        }
+        Err(AssignError::TooManyArrangements { .. }) => {}
+        Err(e) => return Err(e.into()),
     }
     let sampler = RandomAssigner::new(inst)?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -246,17 +205,11 @@ fn tested_costs(inst: &Instance, seed: u64) -> Result<TestedCosts> {
     })
 }
 
-/// Refuses, naming the reason and what to do, an instance the enumeration cannot take:
-/// fewer robots than targets, or target demands.
+/// Refuses, naming the reason, an instance with fewer robots than targets (or than the
+/// demands ask for).
 fn check_enumerable(inst: &Instance) -> Result<()> {
     inst.check_cover()
-        .context("cannot enumerate the arrangements: every target needs a robot")?;
-    if inst.demands().is_some() {
-        anyhow::bail!(
-            "cannot enumerate an instance with target demands: an arrangement gives every target at least one robot, and the enumeration does not count demands; leave out \"demands\" to enumerate the instance, or solve it with `somkit assign --method exact`"
-        );
-    }
-    Ok(())
+        .context("cannot enumerate the arrangements: every target needs a robot")
 }
 
 /// The Anderson–Darling test of the costs, with its reading in words; when the test cannot
@@ -378,26 +331,4 @@ pub fn draw(out: &OutDir, prefix: &str, r: &EnumerationSummary) -> Result<(Strin
         )
     })?;
     Ok((hist, qq))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use somkit_assign::generate::Generator;
-
-    #[test]
-    fn all_costs_counts_every_surjection_with_the_right_mean() {
-        for (k, m) in [(3, 3), (5, 2), (5, 3), (6, 4)] {
-            let inst = Generator::new(k, m).generate(9).unwrap();
-            let costs = all_costs(&inst, u128::MAX).unwrap();
-            assert_eq!(costs.len() as u128, arrangement_count(k, m).unwrap());
-            let e = enumerate(&inst, &EnumerationOptions::default().bins(4)).unwrap();
-            let mean = costs.iter().sum::<f64>() / costs.len() as f64;
-            assert!((mean - e.mean).abs() < 1e-9 * e.mean, "{k} x {m}");
-            let min = costs.iter().cloned().fold(f64::INFINITY, f64::min);
-            assert!((min - e.min).abs() < 1e-9);
-        }
-        let big = Generator::new(12, 12).generate(1).unwrap();
-        assert!(all_costs(&big, 1000).is_none());
-    }
 }

@@ -7,7 +7,7 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use serde::{Serialize, Serializer};
 use somkit_assign::compare::{run_comparison, ComparisonConfig, MethodSummary};
-use somkit_assign::enumerate::{arrangement_count, enumerate, EnumerationOptions};
+use somkit_assign::enumerate::{all_costs, arrangement_count, enumerate, EnumerationOptions};
 use somkit_assign::generate::Generator;
 use somkit_assign::som::{KNeuronParams, KNeuronSom};
 use somkit_assign::{exact, Assignment, Instance};
@@ -15,7 +15,7 @@ use somkit_assign::{exact, Assignment, Instance};
 use super::published::{self, CaseFigureNumbers};
 use super::ReproducePlan;
 use crate::experiments::assignment::{draw, solve, Method, Solved};
-use crate::experiments::enumeration::{self, all_costs, analyse, EnumerationSummary};
+use crate::experiments::enumeration::{self, analyse, EnumerationSummary};
 use crate::output::OutDir;
 use crate::progress::Progress;
 
