@@ -55,17 +55,23 @@ pub fn brute_force(
     rec(0, inst, idle, &mut a, &mut counts, 0.0, keep, visit);
 }
 
-/// All costs of arrangements where every target j gets at least `need[j]` robots.
-pub fn all_costs(inst: &Instance) -> Vec<f64> {
+/// Every arrangement (target j at least n_j robots, 1 without demands) in lexicographic
+/// order (robot 0's target slowest), with its cost.
+pub fn every_map(inst: &Instance) -> Vec<(Vec<usize>, f64)> {
     let need: Vec<usize> = (0..inst.num_targets()).map(|j| inst.demand(j)).collect();
     let mut out = Vec::new();
     brute_force(
         inst,
         false,
         &|c| c.iter().zip(&need).all(|(a, b)| a >= b),
-        &mut |cost, _| out.push(cost),
+        &mut |cost, a| out.push((a.iter().map(|t| t.unwrap()).collect(), cost)),
     );
     out
+}
+
+/// Every arrangement's cost (target j at least n_j robots).
+pub fn all_costs(inst: &Instance) -> Vec<f64> {
+    every_map(inst).into_iter().map(|(_, cost)| cost).collect()
 }
 
 /// A random instance with `k` robots and `m` targets; coordinates are sometimes small

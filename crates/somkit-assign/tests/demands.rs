@@ -9,7 +9,7 @@ use somkit_assign::enumerate::{
 use somkit_assign::random::{expected_random_cost, random_assignment, RandomAssigner};
 use somkit_assign::{AssignError, Assignment, Instance};
 
-use crate::common::{all_costs, brute_force, close, random_instance, rng};
+use crate::common::{all_costs, close, every_map, random_instance, rng};
 
 /// A random instance with `k` robots and random demands (each 1..=3) that `k` can meet.
 fn with_random_demands(seed: u64, k: usize, m: usize) -> Instance {
@@ -23,19 +23,6 @@ fn with_random_demands(seed: u64, k: usize, m: usize) -> Instance {
         }
     }
     inst.with_demands(demands).unwrap()
-}
-
-/// Every feasible map in lexicographic order (robot 0's target slowest), with its cost.
-fn every_map(inst: &Instance) -> Vec<(Vec<usize>, f64)> {
-    let need: Vec<usize> = (0..inst.num_targets()).map(|j| inst.demand(j)).collect();
-    let mut out = Vec::new();
-    brute_force(
-        inst,
-        false,
-        &|c| c.iter().zip(&need).all(|(a, b)| a >= b),
-        &mut |cost, a| out.push((a.iter().map(|t| t.unwrap()).collect(), cost)),
-    );
-    out
 }
 
 #[test]

@@ -12,7 +12,7 @@
 
 use rayon::prelude::*;
 
-use super::kernel::Binning;
+use super::kernel::{Accumulator, Binning};
 
 /// What the walk needs: integer costs, demands and where to count.
 pub(super) struct DemandWalk<'a> {
@@ -28,62 +28,8 @@ pub(super) struct DemandWalk<'a> {
     pub(super) queries: &'a [(i64, i64)],
 }
 
-/// Exact integer totals over the arrangements visited.
-#[derive(Clone, Debug)]
-pub(super) struct Tally {
-    pub(super) count: u64,
-    /// Σ (cost − shift).
-    pub(super) sum: i128,
-    /// Σ (cost − shift)².
-    pub(super) sum_sq: i128,
-    pub(super) min: i64,
-    pub(super) max: i64,
-    /// The first cheapest and dearest arrangements (targets per robot).
-    pub(super) argmin: Vec<usize>,
-    pub(super) argmax: Vec<usize>,
-    /// Underflow, the bins, overflow.
-    pub(super) slots: Vec<u64>,
-    pub(super) cheaper: Vec<u64>,
-    /// Per query: arrangements not dearer (cheaper or equal).
-    pub(super) equal: Vec<u64>,
-}
-
-impl Tally {
-    pub(super) fn new(bins: usize, queries: usize) -> Self {
-        Tally {
-            count: 0,
-            sum: 0,
-            sum_sq: 0,
-            min: i64::MAX,
-            max: i64::MIN,
-            argmin: Vec::new(),
-            argmax: Vec::new(),
-            slots: vec![0; bins + 2],
-            cheaper: vec![0; queries],
-            equal: vec![0; queries],
-        }
-    }
-
-    /// Merges `right`, whose arrangements all come after this one's (ties keep the first).
-    pub(super) fn merge(mut self, right: Tally) -> Tally {
-        self.count += right.count;
-        self.sum = self.sum.wrapping_add(right.sum);
-        self.sum_sq = self.sum_sq.wrapping_add(right.sum_sq);
-        if right.count > 0 && right.min < self.min {
-            self.min = right.min;
-            self.argmin = right.argmin;
-        }
-        if right.count > 0 && right.max > self.max {
-            self.max = right.max;
-            self.argmax = right.argmax;
-        }
-        let add = |a: &mut Vec<u64>, b: &[u64]| a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
-        add(&mut self.slots, &right.slots);
-        add(&mut self.cheaper, &right.cheaper);
-        add(&mut self.equal, &right.equal);
-        self
-    }
-}
+/// The totals of the walk: the extremes' places are their targets.
+pub(super) type Tally = Accumulator<Vec<usize>>;
 
 impl DemandWalk<'_> {
     /// Visits every arrangement.
@@ -168,6 +114,7 @@ impl DemandWalk<'_> {
             tally.max = cost;
             tally.argmax = targets.to_vec();
         }
+        // One histogram lane is enough here: the lanes only matter in the block kernel.
         tally.slots[self.binning.slot(cost)] += 1;
         for (q, &(lo, hi)) in self.queries.iter().enumerate() {
             tally.cheaper[q] += u64::from(cost < lo);

@@ -65,7 +65,7 @@ impl HeapTable {
 }
 
 /// Where an extreme arrangement was seen: work item and step inside its block.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub(crate) struct Position {
     pub(crate) item: u64,
     pub(crate) step: u32,
@@ -116,33 +116,35 @@ impl Binning {
 /// on each other's stores.
 pub(crate) const LANES: usize = 4;
 
-/// Per-thread running totals, exact in integers.
+/// Per-thread running totals, exact in integers; `P` says where the extremes were seen (a
+/// [`Position`] in the block walk, the targets themselves in the walk with demands).
 #[derive(Clone, Debug)]
-pub(crate) struct Accumulator {
+pub(crate) struct Accumulator<P = Position> {
     pub(crate) count: u64,
+    /// Σ (cost − shift).
     pub(crate) sum: i128,
+    /// Σ (cost − shift)².
     pub(crate) sum_sq: i128,
     pub(crate) min: i64,
     pub(crate) max: i64,
-    pub(crate) argmin: Position,
-    pub(crate) argmax: Position,
+    pub(crate) argmin: P,
+    pub(crate) argmax: P,
     pub(crate) slots: Vec<u64>,
     pub(crate) cheaper: Vec<u64>,
     /// Per query: arrangements not dearer (cheaper or equal).
     pub(crate) equal: Vec<u64>,
 }
 
-impl Accumulator {
+impl<P: Default> Accumulator<P> {
     pub(crate) fn new(bins: usize, queries: usize) -> Self {
-        let nowhere = Position { item: 0, step: 0 };
         Accumulator {
             count: 0,
             sum: 0,
             sum_sq: 0,
             min: i64::MAX,
             max: i64::MIN,
-            argmin: nowhere,
-            argmax: nowhere,
+            argmin: P::default(),
+            argmax: P::default(),
             slots: vec![0; LANES * (bins + 2)],
             cheaper: vec![0; queries],
             equal: vec![0; queries],
@@ -150,7 +152,7 @@ impl Accumulator {
     }
 
     /// Merges `right`, whose arrangements all come after this one's.
-    pub(crate) fn merge(mut self, right: Accumulator) -> Accumulator {
+    pub(crate) fn merge(mut self, right: Self) -> Self {
         self.count += right.count;
         self.sum = self.sum.wrapping_add(right.sum);
         self.sum_sq = self.sum_sq.wrapping_add(right.sum_sq);
@@ -172,6 +174,30 @@ impl Accumulator {
             *a += b;
         }
         self
+    }
+
+    /// The same totals with each extreme's place turned into another kind of place.
+    pub(crate) fn map_places<Q>(self, f: impl Fn(P) -> Q) -> Accumulator<Q> {
+        Accumulator {
+            count: self.count,
+            sum: self.sum,
+            sum_sq: self.sum_sq,
+            min: self.min,
+            max: self.max,
+            argmin: f(self.argmin),
+            argmax: f(self.argmax),
+            slots: self.slots,
+            cheaper: self.cheaper,
+            equal: self.equal,
+        }
+    }
+
+    /// Count per slot (underflow, the bins, overflow), the lanes added up.
+    pub(crate) fn slot_totals(&self) -> Vec<u64> {
+        let width = self.slots.len() / LANES;
+        (0..width)
+            .map(|s| (0..LANES).map(|l| self.slots[l * width + s]).sum())
+            .collect()
     }
 }
 

@@ -32,7 +32,7 @@ use crate::instance::Instance;
 use count::{next_partition, PartitionTable};
 use demands::{DemandWalk, Tally};
 use kernel::{
-    run_block, Accumulator, Binning, BlockContext, HeapTable, Position, LANES, MAX_BLOCK, STRIDE,
+    run_block, Accumulator, Binning, BlockContext, HeapTable, Position, MAX_BLOCK, STRIDE,
 };
 
 /// Default limit on the number of arrangements (about five seconds on two cores).
@@ -399,21 +399,7 @@ fn block_walk(
     } else {
         (0..chunks).fold(new_acc(), run_chunk)
     };
-    let width = opts.bins + 2;
-    Tally {
-        count: acc.count,
-        sum: acc.sum,
-        sum_sq: acc.sum_sq,
-        min: acc.min,
-        max: acc.max,
-        argmin: reconstruct(&plan, &table, acc.argmin).targets().to_vec(),
-        argmax: reconstruct(&plan, &table, acc.argmax).targets().to_vec(),
-        slots: (0..width)
-            .map(|s| (0..LANES).map(|l| acc.slots[l * width + s]).sum())
-            .collect(),
-        cheaper: acc.cheaper,
-        equal: acc.equal,
-    }
+    acc.map_places(|at| reconstruct(&plan, &table, at).targets().to_vec())
 }
 
 /// The enumeration's figures from its exact totals; `res` is the cost of one integer unit.
@@ -429,12 +415,13 @@ fn summarise(
     let cnt = tally.count as f64;
     let mean_y = tally.sum as f64 / cnt;
     let variance = ((tally.sum_sq as f64 / cnt - mean_y * mean_y).max(0.0)) * res * res;
+    let slots = tally.slot_totals();
     let histogram = Histogram {
         lo: qlo as f64 * res,
         hi: (qhi + 1) as f64 * res,
-        counts: tally.slots[1..=opts.bins].to_vec(),
-        underflow: tally.slots[0],
-        overflow: tally.slots[opts.bins + 1],
+        counts: slots[1..=opts.bins].to_vec(),
+        underflow: slots[0],
+        overflow: slots[opts.bins + 1],
     };
     let ranks = opts
         .queries
