@@ -159,8 +159,8 @@ impl DemandCounts {
             prefix: (0..=m).map(empty).collect(),
             suffix: (0..=m).map(empty).collect(),
         };
-        for j in 0..m {
-            counts.prefix[j + 1] = counts.extend(&counts.prefix[j], demands[j]);
+        for (j, &need) in demands.iter().enumerate() {
+            counts.prefix[j + 1] = counts.extend(&counts.prefix[j], need);
         }
         for j in (0..m).rev() {
             counts.suffix[j] = counts.extend(&counts.suffix[j + 1], demands[j]);
