@@ -166,7 +166,7 @@ fn fixed() -> Vec<Fixed> {
                 assert_eq!(e["count"], 3, "{e}");
                 assert_eq!(e["optimum"]["cheaper"], 0);
                 let ad = &e["anderson_darling"];
-                assert!(ad["reading"].as_str().unwrap().starts_with("not run: the test needs at least 3"), "{ad}");
+                assert_eq!((ad["n"].as_u64(), ad["sample"].as_str()), (Some(3), Some("every arrangement")), "{ad}");
             },
         },
         Fixed {
