@@ -4,8 +4,8 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 use crate::commands::{
-    assign, classify, colours, digits, enumerate, forage, map, reproduce, roles, route, shoot,
-    simulate, train,
+    assign, classify, colours, digits, enumerate, explore, forage, map, reproduce, roles, route,
+    shoot, simulate, train,
 };
 use crate::distributed;
 use crate::training::TrainPlan;
@@ -24,6 +24,8 @@ pub enum Command {
     Train(train::TrainArgs),
     /// Best-matching unit and distance of every sample under a saved model.
     Map(map::MapArgs),
+    /// Write one self-contained HTML page to explore a saved map with its data.
+    Explore(explore::ExploreArgs),
     /// Label samples with a labelled model (majority vote of the best-matching unit).
     Classify(classify::ClassifyArgs),
     /// The report's colour experiments: 5 greys, 16 colours, learning rate against convergence.
@@ -58,6 +60,7 @@ impl Command {
             Command::Train(a) if a.distributed => distributed::run(|| TrainPlan::from_args(a)),
             Command::Train(a) => train::run(a),
             Command::Map(a) => map::run(a),
+            Command::Explore(a) => explore::run(a),
             Command::Classify(a) => classify::run(a),
             Command::Colours(a) => colours::run(a),
             Command::Digits(a) => digits::run(a),

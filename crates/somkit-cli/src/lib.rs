@@ -6,7 +6,8 @@
 //! | command | what it does |
 //! |---|---|
 //! | `train` | trains a map on a CSV/NPY/IDX file; writes the model, `metrics.json` and pictures |
-//! | `map` | best-matching unit and distance of every sample under a saved model |
+//! | `map` | best-matching unit and distance of every sample under a saved model; `--clusters K` adds its cluster |
+//! | `explore` | one self-contained HTML page to explore a saved map with its data |
 //! | `classify` | labels samples with a labelled model; accuracy when the truth is known |
 //! | `colors` | the report's colour experiments (greys, 16 colours, learning rates) |
 //! | `digits` | the report's MNIST experiment (feature map, loss curves, accuracy) |
@@ -31,6 +32,7 @@ mod animation;
 mod args;
 mod checkpoint;
 mod cli;
+mod clustering;
 mod commands;
 mod datasets;
 mod distributed;

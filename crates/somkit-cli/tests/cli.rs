@@ -11,6 +11,7 @@ mod digits;
 mod enumerate;
 mod errors;
 mod errors_defects;
+mod explore;
 mod forage;
 mod help;
 mod interrupt;

@@ -88,3 +88,55 @@ fn a_corrupt_model_or_a_wrong_dimension_is_a_clear_error() {
     );
     assert!(!out.exists());
 }
+
+#[test]
+fn clusters_add_a_column_and_the_units_partition() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = colour_model(&dir.path().join("model"));
+    let map = |extra: &[&str]| {
+        let mut c = somkit();
+        c.args(["map", "--labels", "name"])
+            .arg("--model")
+            .arg(&model)
+            .arg("--input")
+            .arg(data("colors/colors16.csv"))
+            .args(extra);
+        c
+    };
+    let out = map(&["--clusters", "3"]).output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "sample,unit,row,col,distance,cluster,label");
+    for method in ["ward", "kmeans"] {
+        let v = run_json(&mut map(&["--clusters", "3", "--cluster-method", method]));
+        let c = &v["clusters"];
+        assert_eq!(c["k"], 3);
+        assert_eq!(c["method"], method);
+        let units: Vec<u64> = c["units"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|u| u.as_u64().unwrap())
+            .collect();
+        assert_eq!(units.len(), 144);
+        // Numbered by first appearance: 0, 1, 2 each used, unit 0 in cluster 0.
+        assert_eq!(units[0], 0);
+        for k in 0..3 {
+            assert!(units.contains(&k), "{method}: cluster {k} is empty");
+        }
+        for b in v["bmus"].as_array().unwrap() {
+            let unit = b["unit"].as_u64().unwrap() as usize;
+            assert_eq!(b["cluster"].as_u64().unwrap(), units[unit]);
+        }
+    }
+    let v = run_json(&mut map(&["--clusters", "auto"]));
+    let k = v["clusters"]["k"].as_u64().unwrap();
+    assert!((2..=10).contains(&k), "{k}");
+    assert_eq!(v["clusters"]["tried"].as_array().unwrap().len(), 9);
+    let v = run_json(&mut map(&[]));
+    assert_eq!(v["clusters"], serde_json::Value::Null);
+    assert!(v["bmus"][0].get("cluster").is_none());
+    let line = run_error(&mut map(&["--clusters", "145"]));
+    assert!(line.contains("144 units"), "{line}");
+}

@@ -5,11 +5,9 @@
 
 use std::collections::BTreeMap;
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use somkit::projection::Projection;
-use somkit::{ClusterCount, Samples, Som, Topology, WardTree};
+use somkit::{ClusterCount, Samples, Som, Topology, TopologySettings, WardTree};
 
 use crate::encode::{self, Packed};
 use crate::error::Result;
@@ -295,28 +293,31 @@ fn measures(page: &Explorer) -> Result<Vec<Measure>> {
 }
 
 /// Trustworthiness and neighbourhood preservation on at most `rank_samples` samples, with
-/// k lowered to what the sample count allows; and the note saying so.
+/// k lowered to what the sample count allows (see [`somkit::TopologySettings`]); and the
+/// note saying so.
 fn rank_measures(page: &Explorer) -> (somkit::Result<f64>, somkit::Result<f64>, String) {
-    let (som, data) = (page.som, page.data);
-    let n = data.len().min(page.rank_samples);
-    let k = page.neighbours.min(n.saturating_sub(1) / 2).max(1);
-    let mut note = format!("k = {k}");
-    let result = if n == data.len() {
-        som.trust_and_preservation(data, k)
-    } else {
-        let mut rng = ChaCha8Rng::seed_from_u64(page.seed);
-        let mut rows = rand::seq::index::sample(&mut rng, data.len(), n).into_vec();
-        rows.sort_unstable();
-        let values: Vec<f32> = rows
-            .iter()
-            .flat_map(|&i| data.row(i).iter().copied())
-            .collect();
-        note += &format!(", on {n} of {} samples (seed {})", data.len(), page.seed);
-        Samples::checked(&values, data.dim(), data.policy())
-            .and_then(|subset| som.trust_and_preservation(&subset, k))
+    let settings = TopologySettings {
+        neighbours: page.neighbours,
+        max_samples: page.rank_samples,
+        seed: page.seed,
     };
-    match result {
-        Ok((t, p)) => (Ok(t), Ok(p), note),
-        Err(e) => (Err(e.clone()), Err(e), note),
+    match page.som.rank_measures(page.data, &settings) {
+        Ok(r) => {
+            let mut note = format!("k = {}", r.neighbours);
+            if r.samples < page.data.len() {
+                note += &format!(
+                    ", on {} of {} samples (seed {})",
+                    r.samples,
+                    page.data.len(),
+                    page.seed
+                );
+            }
+            (
+                Ok(r.trustworthiness),
+                Ok(r.neighbourhood_preservation),
+                note,
+            )
+        }
+        Err(e) => (Err(e.clone()), Err(e), String::new()),
     }
 }

@@ -56,7 +56,7 @@ pub use labels::LabelVotes;
 pub use metrics::Quality;
 pub use names::{InitMethod, Named, UnknownName};
 pub use neighbourhood::{Kernel, Neighbourhood};
-pub use preservation::TopologyQuality;
+pub use preservation::{RankMeasures, TopologyQuality, TopologySettings};
 pub use schedule::Schedule;
 pub use som::Som;
 pub use train::{

@@ -19,6 +19,7 @@ use crate::data::Samples;
 use crate::error::Result;
 use crate::kernels;
 use crate::neighbourhood::Neighbourhood;
+use crate::preservation::TopologyQuality;
 use crate::som::Som;
 
 /// The map's quality on a data set, from one best-matching-unit search.
@@ -31,6 +32,12 @@ pub struct Quality {
     pub topographic_error: f64,
     /// The loss: the euclidean norm of all residuals, √Σᵢ‖xᵢ − w_bmu(i)‖².
     pub loss: f64,
+    /// The neighbourhood-preservation measures (topographic product, trustworthiness,
+    /// neighbourhood preservation, combined error): filled by
+    /// [`Som::quality_with_topology`], `None` from [`Som::quality`], which makes one
+    /// best-matching-unit search only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub topology: Option<TopologyQuality>,
 }
 
 impl Som {
@@ -57,6 +64,7 @@ impl Som {
             quantization_error: qe_sum / n,
             topographic_error: te_count as f64 / n,
             loss: loss_sq.sqrt(),
+            topology: None,
         })
     }
 

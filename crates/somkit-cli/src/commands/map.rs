@@ -1,5 +1,5 @@
 //! `somkit map`: the best-matching unit and its distance for every sample, under a saved
-//! model.
+//! model; with `--clusters K`, also the cluster of that unit.
 
 use std::path::PathBuf;
 
@@ -8,6 +8,7 @@ use clap::Args;
 use serde::Serialize;
 
 use crate::args::{load_model, Common, InputArgs};
+use crate::clustering::ClusterArgs;
 use crate::output::{csv_cell, print_json, OutDir};
 use crate::progress::Progress;
 
@@ -20,6 +21,9 @@ pub struct MapArgs {
     /// The data to map.
     #[command(flatten)]
     pub input: InputArgs,
+    /// Clustering of the map's units (a `cluster` column).
+    #[command(flatten)]
+    pub clusters: ClusterArgs,
     /// Common flags. Without `--out`, the table goes to standard output as CSV.
     #[command(flatten)]
     pub common: Common,
@@ -38,6 +42,9 @@ pub struct Mapped {
     pub col: usize,
     /// Distance between the sample and the unit's codebook vector.
     pub distance: f64,
+    /// The cluster of the unit, with `--clusters`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cluster: Option<u32>,
     /// The sample's label, when the input has labels.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
@@ -46,16 +53,18 @@ pub struct Mapped {
 /// The mapped samples as CSV text.
 pub fn csv_text(rows: &[Mapped]) -> String {
     let labelled = rows.iter().any(|r| r.label.is_some());
-    let mut s = String::from(if labelled {
-        "sample,unit,row,col,distance,label\n"
-    } else {
-        "sample,unit,row,col,distance\n"
-    });
+    let clustered = rows.iter().any(|r| r.cluster.is_some());
+    let mut s = String::from("sample,unit,row,col,distance");
+    s.push_str(if clustered { ",cluster" } else { "" });
+    s.push_str(if labelled { ",label\n" } else { "\n" });
     for r in rows {
         s.push_str(&format!(
             "{},{},{},{},{}",
             r.sample, r.unit, r.row, r.col, r.distance
         ));
+        if let Some(c) = r.cluster {
+            s.push_str(&format!(",{c}"));
+        }
         if let Some(l) = &r.label {
             s.push(',');
             s.push_str(&csv_cell(l));
@@ -84,6 +93,7 @@ pub fn run(args: MapArgs) -> Result<()> {
     let bmus = som
         .bmus(&samples)
         .with_context(|| format!("cannot map {} onto the model", spec.path.display()))?;
+    let clustering = args.clusters.fit(&som, args.common.seed)?;
     let rows: Vec<Mapped> = bmus
         .iter()
         .enumerate()
@@ -95,6 +105,7 @@ pub fn run(args: MapArgs) -> Result<()> {
                 row,
                 col,
                 distance: b.distance,
+                cluster: clustering.as_ref().map(|c| c.clusters.of_unit(b.unit)),
                 label: data.labels().map(|l| l[i].clone()),
             }
         })
@@ -114,6 +125,13 @@ pub fn run(args: MapArgs) -> Result<()> {
             "units": som.units(),
             "mean_distance": mean,
             "file": written,
+            "clusters": clustering.as_ref().map(|c| serde_json::json!({
+                "k": c.clusters.k(),
+                "method": args.clusters.method_name(),
+                "davies_bouldin": c.davies_bouldin,
+                "tried": c.tried,
+                "units": c.clusters.of_units(),
+            })),
             "bmus": rows,
         }));
     } else if let Some(path) = written {

@@ -6,6 +6,7 @@ pub mod classify;
 pub mod colours;
 pub mod digits;
 pub mod enumerate;
+pub mod explore;
 pub mod forage;
 pub mod map;
 pub mod reproduce;

@@ -302,7 +302,7 @@ pub(crate) fn run(args: TrainArgs) -> Result<()> {
     }
     let summary = Summary {
         plan: &plan,
-        quality: som.quality(&samples)?,
+        quality: final_quality(&som, &samples, plan.seed, &progress)?,
         samples: samples.len(),
         hits: plan.pictures.then(|| som.hit_map(&samples)).transpose()?,
         feature_names: data.feature_names(),
@@ -312,6 +312,38 @@ pub(crate) fn run(args: TrainArgs) -> Result<()> {
         distributed: None,
     };
     write_results(&som, &summary, &progress)
+}
+
+/// Maps above this many units get no topology measures in `metrics.json`: the
+/// topographic product compares every pair of units.
+const TOPOLOGY_MAX_UNITS: usize = 10_000;
+
+/// The final quality with the topology measures (on a subset of 2,000 samples seeded by
+/// `seed` for the rank measures); without them, and a note saying why, when the map is
+/// too large or a measure is undefined for it.
+fn final_quality(
+    som: &somkit::Som,
+    samples: &somkit::Samples,
+    seed: u64,
+    progress: &Progress,
+) -> Result<somkit::Quality> {
+    if som.units() > TOPOLOGY_MAX_UNITS {
+        progress.note(format!(
+            "no topology measures in metrics.json: the map has more than {TOPOLOGY_MAX_UNITS} units"
+        ));
+        return Ok(som.quality(samples)?);
+    }
+    let settings = somkit::TopologySettings {
+        seed,
+        ..somkit::TopologySettings::default()
+    };
+    match som.quality_with_topology(samples, &settings) {
+        Ok(q) => Ok(q),
+        Err(e) => {
+            progress.note(format!("no topology measures in metrics.json: {e}"));
+            Ok(som.quality(samples)?)
+        }
+    }
 }
 
 /// What a checkpoint must share with the run that resumes it: the version, the grid, the

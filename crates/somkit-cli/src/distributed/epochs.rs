@@ -121,6 +121,7 @@ impl Run<'_> {
             quantization_error: t[0] / rows,
             topographic_error: t[1] / rows,
             loss: t[2].sqrt(),
+            topology: None,
         }))
     }
 }

@@ -283,6 +283,7 @@ fn write(plan: &TrainPlan, o: Outcome, progress: &Progress) -> Result<()> {
             quantization_error: r.quantization_error,
             topographic_error: r.topographic_error,
             loss: r.loss,
+            topology: None,
         })
         .context("the run measured nothing")?;
     let slices: Vec<[usize; 2]> = (0..o.ranks)

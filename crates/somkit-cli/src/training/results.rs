@@ -96,6 +96,7 @@ fn metrics(som: &Som, s: &Summary, files: &[String]) -> Value {
         "quantization_error": s.quality.quantization_error,
         "topographic_error": s.quality.topographic_error,
         "loss": s.quality.loss,
+        "topology": s.quality.topology,
         "train_seconds": s.train_seconds,
         "epochs": plan.config.epochs,
         "samples": s.samples,
@@ -138,5 +139,20 @@ fn summary_table(som: &Som, s: &Summary) -> Table {
             num(s.quality.topographic_error, 5),
         ])
         .row(["training seconds".to_string(), num(s.train_seconds, 3)]);
+    if let Some(q) = &s.quality.topology {
+        t.row([
+            "topographic product".to_string(),
+            num(q.topographic_product, 5),
+        ])
+        .row([
+            format!("trustworthiness (k = {})", q.neighbours),
+            num(q.trustworthiness, 5),
+        ])
+        .row([
+            format!("neighbourhood preservation (k = {})", q.neighbours),
+            num(q.neighbourhood_preservation, 5),
+        ])
+        .row(["combined error".to_string(), num(q.combined_error, 5)]);
+    }
     t
 }

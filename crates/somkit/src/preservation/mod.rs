@@ -12,7 +12,9 @@
 //!   the best to the second-best unit through the map's codebook (lower is better).
 //!
 //! Each lives in its own module with its definition; [`Som::topology_quality`] computes all
-//! four. Every one is tested against a slow implementation of its definition.
+//! four, and [`Som::topology_quality_with`] on data of any size (a seeded subset for the
+//! rank measures, see [`TopologySettings`]). Every one is tested against a slow
+//! implementation of its definition.
 //!
 //! ```
 //! use somkit::{Grid, Init, Samples, Som, TrainConfig};
@@ -31,12 +33,15 @@ mod combined;
 mod pairwise;
 mod product;
 mod ranks;
+mod sampled;
 
 use serde::{Deserialize, Serialize};
 
 use crate::data::Samples;
 use crate::error::Result;
 use crate::som::Som;
+
+pub use sampled::{RankMeasures, TopologySettings};
 
 /// The neighbourhood-preservation measures of a map on a data set.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -49,6 +54,8 @@ pub struct TopologyQuality {
     pub neighbourhood_preservation: f64,
     /// The number of neighbours k of the two rank measures.
     pub neighbours: usize,
+    /// The samples the two rank measures compared (all, or a seeded subset).
+    pub samples: usize,
     /// Kaski–Lagus combined error (lower is better).
     pub combined_error: f64,
 }
@@ -65,6 +72,7 @@ impl Som {
             trustworthiness,
             neighbourhood_preservation,
             neighbours,
+            samples: data.len(),
             combined_error: self.combined_error(data)?,
         })
     }
