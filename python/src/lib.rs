@@ -11,6 +11,7 @@ mod assign;
 mod config;
 mod costs;
 mod errors;
+mod explore;
 mod grid;
 mod report;
 mod schedule;
@@ -25,6 +26,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<schedule::PySchedule>()?;
     m.add_class::<som::PySom>()?;
     m.add_class::<report::PyQuality>()?;
+    m.add_class::<explore::PyClusters>()?;
     m.add_class::<report::PyEpochReport>()?;
     m.add_class::<report::PyTrainReport>()?;
     m.add("SomkitError", m.py().get_type::<errors::SomkitError>())?;

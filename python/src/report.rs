@@ -12,14 +12,34 @@ pub struct PyQuality {
     pub topographic_error: f64,
     /// The euclidean norm of all residuals, √Σᵢ‖xᵢ − w_bmu(i)‖².
     pub loss: f64,
+    /// Topographic product (0 is best); None unless measured with `topology=True`.
+    pub topographic_product: Option<f64>,
+    /// Trustworthiness for `neighbours` neighbours (1 is best); None unless measured.
+    pub trustworthiness: Option<f64>,
+    /// Neighbourhood preservation for `neighbours` neighbours (1 is best); None unless
+    /// measured.
+    pub neighbourhood_preservation: Option<f64>,
+    /// The k of the two rank measures; None unless measured.
+    pub neighbours: Option<usize>,
+    /// The samples the two rank measures compared (all, or a seeded subset).
+    pub rank_samples: Option<usize>,
+    /// Kaski–Lagus combined error (lower is better); None unless measured.
+    pub combined_error: Option<f64>,
 }
 
 impl From<somkit::Quality> for PyQuality {
     fn from(q: somkit::Quality) -> Self {
+        let t = q.topology;
         PyQuality {
             quantization_error: q.quantization_error,
             topographic_error: q.topographic_error,
             loss: q.loss,
+            topographic_product: t.map(|t| t.topographic_product),
+            trustworthiness: t.map(|t| t.trustworthiness),
+            neighbourhood_preservation: t.map(|t| t.neighbourhood_preservation),
+            neighbours: t.map(|t| t.neighbours),
+            rank_samples: t.map(|t| t.samples),
+            combined_error: t.map(|t| t.combined_error),
         }
     }
 }
@@ -27,10 +47,23 @@ impl From<somkit::Quality> for PyQuality {
 #[pymethods]
 impl PyQuality {
     fn __repr__(&self) -> String {
-        format!(
-            "Quality(quantization_error={}, topographic_error={}, loss={})",
+        let mut text = format!(
+            "Quality(quantization_error={}, topographic_error={}, loss={}",
             self.quantization_error, self.topographic_error, self.loss
-        )
+        );
+        if let (Some(p), Some(t), Some(n), Some(k), Some(c)) = (
+            self.topographic_product,
+            self.trustworthiness,
+            self.neighbourhood_preservation,
+            self.neighbours,
+            self.combined_error,
+        ) {
+            text += &format!(
+                ", topographic_product={p}, trustworthiness={t}, \
+                 neighbourhood_preservation={n}, neighbours={k}, combined_error={c}"
+            );
+        }
+        text + ")"
     }
 }
 

@@ -12,6 +12,7 @@ use somkit::{EpochReport, MissingPolicy, Observer, Record, Samples, Som, TrainCo
 use crate::arrays::{read_f32, values};
 use crate::config;
 use crate::errors::{guard, som_error, SomkitError};
+use crate::explore;
 use crate::grid::PyGrid;
 use crate::report::{PyQuality, PyTrainReport};
 
@@ -591,21 +592,40 @@ impl PySom {
         })
     }
 
-    /// Quantization error, topographic error and loss on `data`.
-    #[pyo3(signature = (data, allow_missing = false))]
+    /// Quantization error, topographic error and loss on `data`; with `topology=True`
+    /// also the topographic product, trustworthiness and neighbourhood preservation for
+    /// `neighbours` neighbours (on a subset of `max_samples` samples seeded by `seed` above
+    /// that size) and the Kaski–Lagus combined error.
+    #[pyo3(signature = (data, allow_missing = false, topology = false, neighbours = 10, max_samples = 2000, seed = 0))]
     fn quality(
         &self,
         py: Python<'_>,
         data: &Bound<'_, PyAny>,
         allow_missing: bool,
+        topology: bool,
+        neighbours: usize,
+        max_samples: usize,
+        seed: u64,
     ) -> PyResult<PyQuality> {
         guard(|| {
             let arr = read_f32(data, "data", 2, "samples × features")?;
             let (_, dim) = rows_cols(arr.shape());
             let x = values(&arr);
             let som = &self.inner;
+            let settings = somkit::TopologySettings {
+                neighbours,
+                max_samples,
+                seed,
+            };
             let q = py
-                .detach(|| som.quality(&samples(x, dim, allow_missing)?))
+                .detach(|| {
+                    let data = samples(x, dim, allow_missing)?;
+                    if topology {
+                        som.quality_with_topology(&data, &settings)
+                    } else {
+                        som.quality(&data)
+                    }
+                })
                 .map_err(som_error)?;
             Ok(q.into())
         })
@@ -619,7 +639,9 @@ impl PySom {
         data: &Bound<'_, PyAny>,
         allow_missing: bool,
     ) -> PyResult<f64> {
-        Ok(self.quality(py, data, allow_missing)?.quantization_error)
+        Ok(self
+            .quality(py, data, allow_missing, false, 10, 2000, 0)?
+            .quantization_error)
     }
 
     /// Share of samples whose best and second-best units are not grid neighbours.
@@ -630,7 +652,9 @@ impl PySom {
         data: &Bound<'_, PyAny>,
         allow_missing: bool,
     ) -> PyResult<f64> {
-        Ok(self.quality(py, data, allow_missing)?.topographic_error)
+        Ok(self
+            .quality(py, data, allow_missing, false, 10, 2000, 0)?
+            .topographic_error)
     }
 
     /// The energy a SOM minimises, Σᵢ Σₖ h(bmu(i), k; σ)·‖xᵢ − wₖ‖².
@@ -710,6 +734,94 @@ impl PySom {
             let counts =
                 PyArray1::from_slice(py, votes.counts()).reshape([votes.units(), classes.len()])?;
             Ok(Some((classes, counts)))
+        })
+    }
+
+    /// Clusters of the map's units: `k` of them (None: the k from 2 to `k_max` of lowest
+    /// Davies–Bouldin index) by `method` — `"ward"` (agglomerative, merging only grid
+    /// neighbours, so every cluster is a contiguous region) or `"kmeans"` (on the
+    /// codebook, seeded by `seed`). With `data`, also the cluster of every sample.
+    #[pyo3(signature = (k = None, method = "ward", data = None, k_max = 10, seed = 0, allow_missing = false))]
+    #[allow(clippy::too_many_arguments)]
+    fn cluster(
+        &self,
+        py: Python<'_>,
+        k: Option<usize>,
+        method: &str,
+        data: Option<&Bound<'_, PyAny>>,
+        k_max: usize,
+        seed: u64,
+        allow_missing: bool,
+    ) -> PyResult<explore::PyClusters> {
+        guard(|| {
+            let arr = data
+                .map(|d| read_f32(d, "data", 2, "samples × features"))
+                .transpose()?;
+            let x = arr.as_ref().map(|a| (values(a), rows_cols(a.shape()).1));
+            let som = &self.inner;
+            py.detach(|| {
+                let data = x
+                    .map(|(v, dim)| samples(v, dim, allow_missing))
+                    .transpose()
+                    .map_err(som_error)?;
+                explore::cluster(som, k, method, k_max, seed, data.as_ref())
+            })
+        })
+    }
+
+    /// Writes the map explorer to `path`: one self-contained HTML file (script, style and
+    /// data inline; works offline, opened from disk) with the map's cells coloured by
+    /// U-matrix, hits, component planes, clusters or labels, the samples of each cell, a
+    /// PCA scatter with brushing, cluster borders with k set in the page, and the quality
+    /// measures. `labels`: one per sample (compared as text); `image_shape`: (height,
+    /// width) or (height, width, 3) to draw samples as images. Returns a dict: `path`,
+    /// `bytes`, `units`, `samples`, `clusters` (the k the page opens with).
+    #[pyo3(signature = (
+        data, labels = None, path = std::path::PathBuf::from("explore.html"), image_shape = None,
+        title = None, feature_names = None, neighbours = 10, rank_samples = 2000, seed = 0,
+        allow_missing = false
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn explore<'py>(
+        &self,
+        py: Python<'py>,
+        data: &Bound<'py, PyAny>,
+        labels: Option<&Bound<'py, PyAny>>,
+        path: std::path::PathBuf,
+        image_shape: Option<Vec<usize>>,
+        title: Option<String>,
+        feature_names: Option<Vec<String>>,
+        neighbours: usize,
+        rank_samples: usize,
+        seed: u64,
+        allow_missing: bool,
+    ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        guard(|| {
+            let labels: Option<Vec<String>> = labels
+                .map(|l| {
+                    l.try_iter()?
+                        .map(|l| l.and_then(|l| Ok(l.str()?.to_string())))
+                        .collect::<PyResult<_>>()
+                })
+                .transpose()?;
+            let options = explore::PageOptions {
+                labels,
+                feature_names,
+                image_shape,
+                title,
+                neighbours,
+                rank_samples,
+                seed,
+            };
+            let arr = read_f32(data, "data", 2, "samples × features")?;
+            let (_, dim) = rows_cols(arr.shape());
+            let x = values(&arr);
+            let som = &self.inner;
+            let facts = py.detach(|| {
+                let data = samples(x, dim, allow_missing).map_err(som_error)?;
+                explore::explore(som, &data, &options, &path)
+            })?;
+            explore::facts_dict(py, &facts, &path)
         })
     }
 

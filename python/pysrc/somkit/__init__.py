@@ -15,6 +15,7 @@ without copying.
 """
 
 from ._native import (
+    Clusters,
     EpochReport,
     Grid,
     Quality,
@@ -29,6 +30,7 @@ from .minisom import MiniSom
 __version__ = "0.1.0"
 
 __all__ = [
+    "Clusters",
     "EpochReport",
     "Grid",
     "MiniSom",
