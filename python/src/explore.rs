@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use somkit::{ClusterCount, Clustering, KMeansConfig, Samples, Som, WardTree};
+use somkit::{ClusterCount, ClusterMethod, Clustering, Named, Samples, Som};
 use somkit_explore::{Explorer, ImageShape, PageFacts};
 
 use crate::errors::SomkitError;
@@ -93,21 +93,10 @@ pub fn cluster(
         Some(k) => ClusterCount::Fixed(k),
         None => ClusterCount::DaviesBouldin { min: 2, max: k_max },
     };
-    let (clustering, method) = match method {
-        "ward" => (WardTree::new(som).choose(som, count), "ward"),
-        "kmeans" => (
-            KMeansConfig::new(count)
-                .seed(seed)
-                .check()
-                .and_then(|c| c.fit(som)),
-            "kmeans",
-        ),
-        other => {
-            return Err(SomkitError::new_err(format!(
-                "method must be 'ward' or 'kmeans', not {other:?}"
-            )))
-        }
-    };
+    let method: ClusterMethod = method
+        .parse()
+        .map_err(|e: somkit::UnknownName| SomkitError::new_err(e.to_string()))?;
+    let clustering = method.fit(som, count, seed);
     let clustering = clustering.map_err(crate::errors::som_error)?;
     let samples = match data {
         Some(d) => {
@@ -120,7 +109,7 @@ pub fn cluster(
     Ok(PyClusters {
         clustering,
         samples,
-        method,
+        method: method.name(),
     })
 }
 

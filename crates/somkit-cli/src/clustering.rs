@@ -2,23 +2,13 @@
 //! (`somkit::cluster`), so that each sample gets the cluster of its best-matching unit.
 
 use anyhow::{Context, Result};
-use clap::{Args, ValueEnum};
-use somkit::{ClusterCount, Clustering, KMeansConfig, Som, WardTree};
+use clap::Args;
+use somkit::{ClusterCount, ClusterMethod, Clustering, Named, Som};
+
+use crate::args::named;
 
 /// Largest k that `--clusters auto` tries.
 pub const AUTO_MAX: usize = 10;
-
-/// How the map's units are clustered.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum ClusterMethod {
-    /// Agglomerative Ward, merging only grid neighbours: every cluster is a contiguous
-    /// region of the map.
-    #[default]
-    Ward,
-    /// k-means on the codebook vectors (seeded by `--seed`): clusters need not be
-    /// contiguous.
-    Kmeans,
-}
 
 /// The clustering flags.
 #[derive(Args, Debug, Clone, Default)]
@@ -28,7 +18,7 @@ pub struct ClusterArgs {
     #[arg(long, value_name = "K", value_parser = parse_count)]
     pub clusters: Option<ClusterCount>,
     /// How `--clusters` groups the units.
-    #[arg(long, value_enum, default_value_t = ClusterMethod::Ward, value_name = "METHOD")]
+    #[arg(long, value_parser = named::<ClusterMethod>(), default_value_t = ClusterMethod::Ward, value_name = "METHOD")]
     pub cluster_method: ClusterMethod,
 }
 
@@ -38,24 +28,15 @@ impl ClusterArgs {
         let Some(count) = self.clusters else {
             return Ok(None);
         };
-        let clustering = match self.cluster_method {
-            ClusterMethod::Ward => WardTree::new(som).choose(som, count),
-            ClusterMethod::Kmeans => KMeansConfig::new(count)
-                .seed(seed)
-                .check()
-                .and_then(|k| k.fit(som)),
-        };
-        clustering
+        self.cluster_method
+            .fit(som, count, seed)
             .map(Some)
             .context("cannot cluster the map (--clusters)")
     }
 
     /// The method's name as the flag spells it.
     pub fn method_name(&self) -> &'static str {
-        match self.cluster_method {
-            ClusterMethod::Ward => "ward",
-            ClusterMethod::Kmeans => "kmeans",
-        }
+        self.cluster_method.name()
     }
 }
 
@@ -100,7 +81,7 @@ mod tests {
             vec![0.0, 0.1, 0.2, 5.0, 5.1, 5.2],
         )
         .unwrap();
-        for method in [ClusterMethod::Ward, ClusterMethod::Kmeans] {
+        for method in [ClusterMethod::Ward, ClusterMethod::KMeans] {
             let args = ClusterArgs {
                 clusters: Some(ClusterCount::Fixed(2)),
                 cluster_method: method,

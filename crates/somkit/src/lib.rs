@@ -46,7 +46,7 @@ pub mod supervised;
 pub mod train;
 
 pub use bmu::Bmu;
-pub use cluster::{ClusterCount, Clustering, KMeansConfig, MapClusters, WardTree};
+pub use cluster::{ClusterCount, ClusterMethod, Clustering, KMeansConfig, MapClusters, WardTree};
 pub use data::{MissingPolicy, Samples};
 pub use distance::VectorDistance;
 pub use error::{IoError, Result, SomError};

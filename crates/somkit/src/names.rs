@@ -1,5 +1,5 @@
 //! The names of the library's choices — topology, kernel, mode, order, time unit,
-//! distance, initialisation — spelled once, here, for every front end to read and show.
+//! distance, initialisation, cluster method — spelled once, here, for every front end to read and show.
 //!
 //! Each choice has a name it is shown by ([`Named::name`], also its `Display`) and may have
 //! other names it is read from as well ([`Named::names`]). Reading ([`Named::from_name`],
@@ -21,6 +21,7 @@
 
 use std::fmt;
 
+use crate::cluster::ClusterMethod;
 use crate::distance::VectorDistance;
 use crate::grid::Topology;
 use crate::init::Init;
@@ -132,6 +133,11 @@ impl Topology {
         self.names()[1]
     }
 }
+
+named!(ClusterMethod, "cluster method", {
+    Ward => ["ward"],
+    KMeans => ["kmeans", "k-means"],
+});
 
 named!(Kernel, "neighbourhood", {
     Gaussian => ["gaussian"],

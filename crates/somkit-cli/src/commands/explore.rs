@@ -55,7 +55,7 @@ pub struct ExploreArgs {
 pub fn run(args: ExploreArgs) -> Result<()> {
     let spec = args.input.spec()?;
     let image = image_shape(&args)?;
-    let progress = Progress::new(args.common.quiet);
+    let progress = Progress::new(args.common.output.quiet);
     let som = load_model(&args.model)?;
     let history = history(&args)?;
     let data = spec.load()?;
@@ -85,9 +85,11 @@ pub fn run(args: ExploreArgs) -> Result<()> {
         .with_context(|| format!("cannot make the page of {}", spec.path.display()))?;
     let seconds = started.elapsed().as_secs_f64();
     let out = OutDir::new(args.common.out_dir("out/explore"), false);
+    out.begin("explore")?;
     let file = out.write(PAGE_FILE, page.html().as_bytes())?;
+    out.commit()?;
     let facts = page.facts();
-    if args.common.json {
+    if args.common.output.json {
         print_json(&json!({
             "file": file,
             "bytes": facts.bytes,

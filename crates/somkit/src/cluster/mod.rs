@@ -45,6 +45,38 @@ pub use ward::{Merge, WardTree};
 
 use crate::bmu::Bmu;
 use crate::error::{Result, SomError};
+use crate::som::Som;
+
+/// How a map's units are grouped into clusters.
+///
+/// ```
+/// use somkit::{ClusterCount, ClusterMethod, Grid, Som};
+/// let som = Som::new(Grid::line(4)?, 1, vec![0.0, 0.1, 5.0, 5.1])?;
+/// let method: ClusterMethod = "kmeans".parse()?;
+/// let c = method.fit(&som, ClusterCount::Fixed(2), 1)?;
+/// assert_eq!(c.clusters.of_units(), &[0, 0, 1, 1]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum ClusterMethod {
+    /// Agglomerative Ward, merging only grid neighbours: every cluster is a contiguous
+    /// region of the map ([`WardTree`]).
+    #[default]
+    Ward,
+    /// k-means on the codebook vectors, seeded: clusters need not be contiguous
+    /// ([`KMeansConfig`]).
+    KMeans,
+}
+
+impl ClusterMethod {
+    /// Clusters the units of `som` into `count` clusters; `seed` seeds k-means.
+    pub fn fit(self, som: &Som, count: ClusterCount, seed: u64) -> Result<Clustering> {
+        match self {
+            ClusterMethod::Ward => WardTree::new(som).choose(som, count),
+            ClusterMethod::KMeans => KMeansConfig::new(count).seed(seed).check()?.fit(som),
+        }
+    }
+}
 
 /// How many clusters to make.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
