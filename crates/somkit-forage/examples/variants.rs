@@ -6,7 +6,7 @@
 //! `r1` reach radius 1 (R1), `F1` circular u2, `F2` penalty outside the product, `F3`
 //! one-sided u1, `F4c` / `F4t` the centre pull only while the candidate / the actual team is
 //! in one district, `mag` the magnitude premature test, `rel` a relative ε, `best` the
-//! best-ever output, `nochaos`, `elite` chaos keeps the elite, `gene` crossover at gene
+//! best-ever output, `final` the final population's best, `nochaos`, `elite` chaos keeps the elite, `gene` crossover at gene
 //! boundaries, `perbit` per-bit mutation, `l=N` the memory, `w2=X`, `floor=X` the field
 //! floor of the fuzzy product, `sw=X` the least width of u1's Gaussian, `repaired`,
 //! `calibrated` and `tuned` the presets, `pcga` to run PCGA with the same GA options as
@@ -55,6 +55,7 @@ fn variant(spec: &str) -> Result<(MethodConfig, Method), String> {
             "mag" => c.fcga.ga.premature_test = PrematureTest::Magnitude,
             "rel" => c.fcga.ga.epsilon_scale = EpsilonScale::Relative,
             "best" => c.fcga.ga.output = GaOutput::BestEver,
+            "final" => c.fcga.ga.output = GaOutput::FinalPopulation,
             "nochaos" => c.fcga.ga.chaos.enabled = false,
             "elite" => c.fcga.ga.chaos.keep_elite = true,
             "gene" => c.fcga.ga.cut = CrossoverCut::GeneBoundary,
@@ -71,6 +72,15 @@ fn variant(spec: &str) -> Result<(MethodConfig, Method), String> {
             }
             t if t.starts_with("sw=") => {
                 f.min_width = t[3..].parse().map_err(|e| format!("{e}"))?
+            }
+            t if t.starts_with("nd=") => {
+                let (r, k) = t[3..].split_once('x').ok_or("nd=RxC")?;
+                let d = somkit_forage::Districts::new(
+                    r.parse().map_err(|e| format!("{e}"))?,
+                    k.parse().map_err(|e| format!("{e}"))?,
+                )
+                .map_err(|e| e.to_string())?;
+                f.districts = Some(d);
             }
             t if t.starts_with("w2=") => f.w2 = t[3..].parse().map_err(|e| format!("{e}"))?,
             t => return Err(format!("unknown option {t:?} in variant {spec:?}")),

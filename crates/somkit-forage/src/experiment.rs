@@ -336,6 +336,30 @@ pub fn run_experiment(
     config.check()?;
     let layout = experiment.layout()?;
     let cap = layout.generate(seed, 0)?.max_steps();
+    let rows = run_rows(&layout, methods, runs, seed, &config, cap)?;
+    Ok(ExperimentResult {
+        experiment: experiment.name(),
+        title: experiment.title(),
+        runs,
+        seed,
+        cap,
+        rows,
+    })
+}
+
+/// The rows of `methods` on repetitions 0..runs of `layout`, in parallel over repetitions,
+/// with `config` already set up for the experiment and checked.
+pub(crate) fn run_rows(
+    layout: &Layout,
+    methods: &[Method],
+    runs: usize,
+    seed: u64,
+    config: &MethodConfig,
+    cap: usize,
+) -> Result<Vec<MethodRow>> {
+    if methods.is_empty() {
+        return Ok(Vec::new());
+    }
     let per_rep: Vec<Vec<RunRecord>> = (0..runs)
         .into_par_iter()
         .map(|rep| {
@@ -343,7 +367,7 @@ pub fn run_experiment(
             methods
                 .iter()
                 .map(|&m| {
-                    let r = run_one(&scenario, m, &config, method_seed(seed, rep as u64, m))?;
+                    let r = run_one(&scenario, m, config, method_seed(seed, rep as u64, m))?;
                     Ok(RunRecord {
                         rep,
                         outcome: r.outcome,
@@ -355,19 +379,11 @@ pub fn run_experiment(
                 .collect()
         })
         .collect::<Result<_>>()?;
-    let rows = methods
+    Ok(methods
         .iter()
         .enumerate()
         .map(|(k, &method)| row(method, per_rep.iter().map(|r| r[k].clone()).collect(), cap))
-        .collect();
-    Ok(ExperimentResult {
-        experiment: experiment.name(),
-        title: experiment.title(),
-        runs,
-        seed,
-        cap,
-        rows,
-    })
+        .collect())
 }
 
 fn row(method: Method, records: Vec<RunRecord>, cap: usize) -> MethodRow {

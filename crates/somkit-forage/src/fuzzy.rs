@@ -29,7 +29,7 @@ use std::collections::VecDeque;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{ForageError, Result};
-use crate::grid::{Cell, Workspace};
+use crate::grid::{Cell, Districts, Workspace};
 
 /// Parameters of the fuzzy module, with the non-faithful ablation flags F1–F4 (all off by
 /// default).
@@ -60,6 +60,11 @@ pub struct FuzzyParams {
     /// holds its shape shrinks towards 0, and u1 then cancels any move that changes δ at
     /// all: a floor keeps the Gaussian smooth. (While σ < 1e-6, u1 is 1 either way, R10.)
     pub min_width: f64,
+    /// The split u3 counts robots in (default `None`: the scenario's districts, 2 × 2 in
+    /// every experiment, as the paper's figures label P1–P4). The paper's text requires
+    /// N_d ≤ n ("set as from 2 to 9 always"), which its 3-robot experiments with N_d = 4
+    /// break; `Some` reads the text instead, e.g. 2 × 1 (N_d = 2) for three robots.
+    pub districts: Option<Districts>,
 }
 
 /// When the w2·u4 term of eq. (18) is added.
@@ -89,6 +94,7 @@ impl Default for FuzzyParams {
             pull: PullRule::Always,
             field_floor: 0.0,
             min_width: 0.0,
+            districts: None,
         }
     }
 }
@@ -116,6 +122,9 @@ impl FuzzyParams {
                 value: self.min_width.to_string(),
                 reason: "must be finite and non-negative",
             });
+        }
+        if let Some(d) = &self.districts {
+            d.check()?;
         }
         if self.memory == 0 {
             return Err(ForageError::InvalidParameter {

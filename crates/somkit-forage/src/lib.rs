@@ -30,6 +30,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod batch;
 pub mod error;
 pub mod experiment;
 pub mod field;

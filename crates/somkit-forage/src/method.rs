@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{ForageError, Result};
 use crate::fuzzy::PullRule;
 use crate::ga::{GaOutput, PrematureTest};
+use crate::grid::Districts;
 use crate::policy::{
     Assigner, AssignerKind, AssignerParams, Explorer, Genetic, GeneticParams, Oracle, RandomParams,
     RandomSearch, Sensed, Sweep,
@@ -111,6 +112,11 @@ impl FromStr for Method {
 /// gives (A_t / R_t = 5 at the edge of its field), so any sensed target still outweighs it.
 pub const TUNED_FIELD_FLOOR: f64 = 2.0;
 
+/// The districts FCGA's u3 counts under [`MethodConfig::tuned`]: 3 rows × 2 columns, six
+/// squares of 10 × 10 cells on the paper's 20 × 30 grid (N_d = 6, inside the paper's "from
+/// 2 to 9"; its figures draw 2 × 2).
+pub const TUNED_DISTRICTS: Districts = Districts { rows: 3, cols: 2 };
+
 /// How explore-then-assign explores.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -130,6 +136,29 @@ pub struct SensedParams {
     /// r_d: a target is known once closer than this to a working robot (default `None`:
     /// R_t, where its field becomes non-zero).
     pub detect_radius: Option<f64>,
+}
+
+/// What one method's runs read from a [`MethodConfig`] ([`MethodConfig::inputs`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MethodInputs {
+    method: Method,
+    part: MethodPart,
+    run: RunOptions,
+}
+
+/// The options of one method.
+#[derive(Debug, Clone, PartialEq)]
+enum MethodPart {
+    Genetic(GeneticParams),
+    Random(RandomParams),
+    Sweep,
+    Oracle(AssignerParams),
+    Sensed {
+        assigner: AssignerParams,
+        sensed: SensedParams,
+        /// FCGA's options when it explores.
+        explorer: Option<GeneticParams>,
+    },
 }
 
 /// Every option of every method, with the paper's values and the proposed reconstructions
@@ -208,10 +237,12 @@ impl MethodConfig {
     /// and the GA read as the specification's options allow: FCGA's u1·u2·u3 product scales
     /// a sensed density of at least [`TUNED_FIELD_FLOOR`] (`FuzzyParams::field_floor`;
     /// eq. 18 leaves a team that senses nothing with fitness 0 but for the centre pull, so
-    /// the dispersal terms decide nothing there), and both GAs (FCGA and PCGA alike) use the
-    /// magnitude premature test (R4) and output the best chromosome of the step (R8). The
-    /// centre pull is eq. (18) as written (on every chromosome). Chosen on seeds 7 and 8,
-    /// apart from the reported seed 1 (crate README).
+    /// the dispersal terms decide nothing there), u3 counts the robots in the six districts
+    /// of [`TUNED_DISTRICTS`] (`FuzzyParams::districts`: with four, a robot near a target in
+    /// another robot's quarter of the grid does not step in, since that halves u3), and
+    /// both GAs (FCGA and PCGA alike) use the magnitude premature test (R4) and output the
+    /// best chromosome of the step (R8). The centre pull is eq. (18) as written (on every
+    /// chromosome). Chosen on seeds 7 and 8, apart from the reported seed 1 (crate README).
     ///
     /// ```
     /// use somkit_forage::ga::{GaOutput, PrematureTest};
@@ -219,6 +250,7 @@ impl MethodConfig {
     /// let c = MethodConfig::tuned();
     /// let f = c.fcga.fuzzy.as_ref().unwrap();
     /// assert_eq!((f.field_floor, f.pull), (2.0, PullRule::Always));
+    /// assert_eq!(f.districts.map(|d| d.count()), Some(6));
     /// assert_eq!(c.pcga.ga, c.fcga.ga);
     /// assert_eq!((c.pcga.ga.premature_test, c.pcga.ga.output), (PrematureTest::Magnitude, GaOutput::BestEver));
     /// ```
@@ -226,6 +258,7 @@ impl MethodConfig {
         let mut c = MethodConfig::repaired();
         if let Some(f) = c.fcga.fuzzy.as_mut() {
             f.field_floor = TUNED_FIELD_FLOOR;
+            f.districts = Some(TUNED_DISTRICTS);
         }
         for ga in [&mut c.fcga.ga, &mut c.pcga.ga] {
             ga.premature_test = PrematureTest::Magnitude;
@@ -251,6 +284,37 @@ impl MethodConfig {
             }
         }
         Ok(())
+    }
+
+    /// Everything the runs of `method` read from this configuration: two configurations
+    /// with equal inputs for a method give it the same runs on the same scenarios and seeds
+    /// ([`MethodConfig::policy`] and the run rules read nothing else).
+    ///
+    /// ```
+    /// use somkit_forage::{Method, MethodConfig};
+    /// let (repaired, tuned) = (MethodConfig::repaired(), MethodConfig::tuned());
+    /// assert_eq!(repaired.inputs(Method::Random), tuned.inputs(Method::Random));
+    /// assert_ne!(repaired.inputs(Method::Fcga), tuned.inputs(Method::Fcga));
+    /// assert_ne!(MethodConfig::default().inputs(Method::Random), repaired.inputs(Method::Random));
+    /// ```
+    pub fn inputs(&self, method: Method) -> MethodInputs {
+        let part = match method {
+            Method::Fcga => MethodPart::Genetic(self.fcga.clone()),
+            Method::Pcga => MethodPart::Genetic(self.pcga.clone()),
+            Method::Random => MethodPart::Random(self.random.clone()),
+            Method::Sweep => MethodPart::Sweep,
+            Method::SomOracle | Method::ExactOracle => MethodPart::Oracle(self.assigner.clone()),
+            Method::SomSensed | Method::ExactSensed => MethodPart::Sensed {
+                assigner: self.assigner.clone(),
+                sensed: self.sensed,
+                explorer: (self.sensed.explore == ExploreKind::Fcga).then(|| self.fcga.clone()),
+            },
+        };
+        MethodInputs {
+            method,
+            part,
+            run: self.run.clone(),
+        }
     }
 
     /// A fresh policy of `method` for `scenario`, its random streams fixed by `seed`.

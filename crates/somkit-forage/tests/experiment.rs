@@ -1,3 +1,4 @@
+use somkit_forage::batch::Batch;
 use somkit_forage::experiment::{run_experiment, Experiment, DIFFICULT_TARGETS};
 use somkit_forage::{Cell, Method, MethodConfig};
 
@@ -21,6 +22,40 @@ fn results_are_the_same_for_a_seed_whatever_the_thread_count() {
     assert_eq!(one, three);
     let other = run_experiment(&Experiment::RandomLocations, &methods, 6, 43, &config).unwrap();
     assert_ne!(one.rows[0].records, other.rows[0].records);
+}
+
+#[test]
+fn a_batch_runs_shared_rows_once_and_gives_the_rows_of_run_experiment() {
+    let methods = [
+        Method::Fcga,
+        Method::Pcga,
+        Method::Random,
+        Method::SomOracle,
+    ];
+    let (repaired, tuned) = (MethodConfig::repaired(), MethodConfig::tuned());
+    let mut batch = Batch::new();
+    let mut all = Vec::new();
+    for (e, m, c) in [
+        (Experiment::RandomLocations, &methods[..], &repaired),
+        (Experiment::RandomLocations, &methods[..], &tuned),
+        (Experiment::FieldRadius(10.0), &methods[..1], &tuned),
+        (Experiment::Weights(300.0, 100.0), &methods[..1], &tuned),
+        (Experiment::Weights(500.0, 100.0), &methods[..1], &tuned),
+        (Experiment::SameStart, &methods[..], &tuned),
+    ] {
+        let shared = batch.run(&e, m, 3, 5, c).unwrap();
+        assert_eq!(
+            shared,
+            run_experiment(&e, m, 3, 5, c).unwrap(),
+            "{}",
+            e.name()
+        );
+        all.push(shared);
+    }
+    // Tuned shares Random and the SOM oracle with repaired (neither reads the GA options),
+    // and R_t = 10 and (300, 100) are FCGA's row of 4.1.
+    assert_eq!((batch.computed(), batch.reused()), (11, 4));
+    assert_eq!(all[2].rows[0], all[1].rows[0]);
 }
 
 #[test]

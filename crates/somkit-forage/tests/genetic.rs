@@ -4,7 +4,9 @@ use rand_chacha::ChaCha8Rng;
 use somkit_forage::fuzzy::{u1, u2, u3, u4, FuzzyParams, PullRule};
 use somkit_forage::ga::GaOutput;
 use somkit_forage::policy::{reference_fitness, Genetic, GeneticParams};
-use somkit_forage::{run, Cell, Dir8, Observation, Policy, Result, RunOptions, Scenario};
+use somkit_forage::{
+    run, Cell, Dir8, Districts, Observation, Policy, Result, RunOptions, Scenario,
+};
 
 use crate::common::scenario;
 
@@ -125,6 +127,7 @@ fn fcga_fitness_tables_match_the_equations_with_every_flag() {
         if flags >= 24 {
             f.field_floor = 2.0;
             f.min_width = 0.02;
+            f.districts = Some(Districts::new(3, 2).unwrap());
         }
         f.circular_u2 = flags & 1 != 0;
         f.penalty_outside = flags & 2 != 0;
@@ -315,4 +318,36 @@ fn the_least_width_of_u1_applies_only_once_the_memory_holds_information() {
         g.field_floor = bad;
         assert!(g.check().is_err(), "field_floor {bad}");
     }
+}
+
+#[test]
+fn fcgas_own_districts_decide_u3_and_are_checked() {
+    // Robots at (2, 2), (8, 8) and (2, 12) share one 2 x 2 quarter (u3 = 1 if they stay)
+    // but stand in two of the six 10 x 10 squares of a 3 x 2 split (u3 = 1.5).
+    let s =
+        scenario(r#"{"robots": [[2, 2], [8, 8], [2, 12]], "targets": [[18, 28]], "max_steps": 1}"#);
+    let mut quarters = GeneticParams::fcga();
+    quarters.fuzzy.as_mut().unwrap().field_floor = 2.0;
+    let mut squares = quarters.clone();
+    squares.fuzzy.as_mut().unwrap().districts = Some(Districts::new(3, 2).unwrap());
+    let mut probe = FloorProbe {
+        plain: Genetic::new(quarters, 1).unwrap(),
+        floored: Genetic::new(squares, 1).unwrap(),
+        seen: None,
+    };
+    run(&s, &mut probe, &RunOptions::default()).unwrap();
+    let (quarters, squares) = probe.seen.unwrap();
+    // East, north-east, north: the cells stay in their districts under both splits.
+    let code = 0o210;
+    assert!(
+        squares[code] > quarters[code],
+        "{} {}",
+        squares[code],
+        quarters[code]
+    );
+    let bad = FuzzyParams {
+        districts: Some(Districts { rows: 0, cols: 2 }),
+        ..FuzzyParams::default()
+    };
+    assert!(bad.check().is_err());
 }

@@ -51,9 +51,10 @@ pub struct ForageArgs {
     #[arg(long, conflicts_with = "tuned")]
     pub calibrated: bool,
     /// The repairs, a field floor of 2 in FCGA's fuzzy product (so that its dispersal terms
-    /// rank moves where nothing is sensed) and, for both GAs, the magnitude premature test
-    /// and the best chromosome of the step: the reading closest to the paper's tables,
-    /// chosen on seeds apart from the reported ones (crate README).
+    /// rank moves where nothing is sensed), u3 on six districts of 10 × 10 cells and, for
+    /// both GAs, the magnitude premature test and the best chromosome of the step: the
+    /// reading closest to the paper's tables, chosen on seeds apart from the reported ones
+    /// (crate README).
     #[arg(long)]
     pub tuned: bool,
     /// A target counts as found within this distance of a robot (R1; default 0, or 1 with
@@ -306,6 +307,7 @@ fn run_experiments(
     progress: &Progress,
 ) -> Result<()> {
     let results = tables(
+        &mut somkit_forage::batch::Batch::new(),
         experiments,
         &plan.methods,
         plan.runs,

@@ -4,9 +4,8 @@
 
 use anyhow::{Context, Result};
 use serde::Serialize;
-use somkit_forage::experiment::{
-    method_seed, run_experiment, run_one, Experiment, ExperimentResult,
-};
+use somkit_forage::batch::Batch;
+use somkit_forage::experiment::{method_seed, run_one, Experiment, ExperimentResult};
 use somkit_forage::paper::{PaperRow, PaperTable, TABLES};
 use somkit_forage::stats::Summary;
 use somkit_forage::{Method, MethodConfig, RunResult, Scenario};
@@ -23,8 +22,10 @@ pub const PICTURE_SIZE: (u32, u32) = (640, 800);
 /// The steps of the paper's snapshots (Figs. 5, 8, 10: after 10 and 20 steps).
 pub const SNAPSHOTS: [usize; 2] = [10, 20];
 
-/// Runs experiments for `methods`, `runs` repetitions each.
+/// Runs experiments for `methods`, `runs` repetitions each, through `batch` (which runs a
+/// row it already holds only once).
 pub fn tables(
+    batch: &mut Batch,
     experiments: &[Experiment],
     methods: &[Method],
     runs: usize,
@@ -36,7 +37,8 @@ pub fn tables(
         .iter()
         .map(|e| {
             progress.note(format!("foraging experiment {}: {runs} runs", e.name()));
-            run_experiment(e, methods, runs, seed, config)
+            batch
+                .run(e, methods, runs, seed, config)
                 .with_context(|| format!("experiment {}", e.name()))
         })
         .collect()
@@ -292,23 +294,19 @@ pub fn animate(
     Ok(written)
 }
 
-/// The foraging part of `somkit reproduce`: Tables 2–4 and the sensitivity runs, with the
-/// faithful defaults, with the repairs and with the tuned reading.
+/// The foraging part of `somkit reproduce`: Tables 2–4 with the faithful defaults, and
+/// Tables 2–4 and the sensitivity runs with the tuned reading. (The repaired reading and the
+/// faithful and repaired sensitivity runs, which fail most runs, are in the crate README;
+/// they would double the section's cost.)
 #[derive(Debug, Clone, Serialize)]
 pub struct ForageReproduction {
     /// Repetitions per experiment.
     pub runs: usize,
     /// Tables 2–4 (4.1–4.3), every method, defaults.
     pub tables: Vec<ExperimentResult>,
-    /// The same with [`MethodConfig::repaired`].
-    pub tables_repaired: Vec<ExperimentResult>,
     /// The same with [`MethodConfig::tuned`].
     pub tables_tuned: Vec<ExperimentResult>,
-    /// FCGA on the R_t and w1/w2 runs, defaults.
-    pub sensitivity: Vec<ExperimentResult>,
-    /// The same, repaired.
-    pub sensitivity_repaired: Vec<ExperimentResult>,
-    /// The same, tuned.
+    /// FCGA on the R_t and w1/w2 runs, tuned.
     pub sensitivity_tuned: Vec<ExperimentResult>,
 }
 
@@ -325,22 +323,40 @@ pub fn reproduction(runs: usize, seed: u64, progress: &Progress) -> Result<Forag
         Method::SomOracle,
         Method::SomSensed,
     ];
-    let run_set = |c: &MethodConfig| -> Result<(Vec<ExperimentResult>, Vec<ExperimentResult>)> {
-        Ok((
-            tables(&Experiment::TABLED, &methods, runs, seed, c, progress)?,
-            tables(&sensitivity, &[Method::Fcga], runs, seed, c, progress)?,
-        ))
-    };
-    let (tables_faithful, sensitivity_faithful) = run_set(&MethodConfig::default())?;
-    let (tables_repaired, sensitivity_repaired) = run_set(&MethodConfig::repaired())?;
-    let (tables_tuned, sensitivity_tuned) = run_set(&MethodConfig::tuned())?;
+    // One batch: the R_t = 10 and (300, 100) rows are FCGA's row of Table 2, run once.
+    let mut batch = Batch::new();
+    let (faithful, tuned) = (MethodConfig::default(), MethodConfig::tuned());
+    let tables_faithful = tables(
+        &mut batch,
+        &Experiment::TABLED,
+        &methods,
+        runs,
+        seed,
+        &faithful,
+        progress,
+    )?;
+    let tables_tuned = tables(
+        &mut batch,
+        &Experiment::TABLED,
+        &methods,
+        runs,
+        seed,
+        &tuned,
+        progress,
+    )?;
+    let sensitivity_tuned = tables(
+        &mut batch,
+        &sensitivity,
+        &[Method::Fcga],
+        runs,
+        seed,
+        &tuned,
+        progress,
+    )?;
     Ok(ForageReproduction {
         runs,
         tables: tables_faithful,
-        tables_repaired,
         tables_tuned,
-        sensitivity: sensitivity_faithful,
-        sensitivity_repaired,
         sensitivity_tuned,
     })
 }

@@ -217,18 +217,22 @@ pub struct GaStreams {
 /// let out = evolve(&params, 3, &mut |c| (0..3).filter(|i| (c >> (3 * i)) & 7 == 5).count() as f64, &mut s);
 /// assert_eq!(out.code, 0o555);
 /// ```
-pub fn evolve(
+pub fn evolve<F>(
     params: &GaParams,
     genes: usize,
-    fitness: &mut dyn FnMut(u64) -> f64,
+    fitness: &mut F,
     streams: &mut GaStreams,
-) -> GaOutcome {
+) -> GaOutcome
+where
+    F: FnMut(u64) -> f64 + ?Sized,
+{
     let bits = (3 * genes) as u32;
     let rho = if bits == 0 { 0 } else { (1u64 << bits) - 1 };
     let size = params.population;
     let mut pop: Vec<u64> = (0..size)
         .map(|_| streams.ga.random_range(0..=rho))
         .collect();
+    let mut scratch = Scratch::new(size);
     let mut fit = vec![0.0; size];
     let mut means = Vec::with_capacity(params.generations);
     let mut best = (pop[0], f64::NEG_INFINITY);
@@ -241,8 +245,16 @@ pub fn evolve(
             chaos_events += 1;
             evaluate(&pop, &mut fit, fitness, &mut best);
         }
-        pop = select(&pop, &fit, &mut streams.ga);
-        crossover(params, &mut pop, bits, genes, &mut streams.ga);
+        select(&pop, &fit, &mut streams.ga, &mut scratch);
+        std::mem::swap(&mut pop, &mut scratch.next);
+        crossover(
+            params,
+            &mut pop,
+            bits,
+            genes,
+            &mut streams.ga,
+            &mut scratch.order,
+        );
         mutate(params, &mut pop, bits, &mut streams.ga);
     }
     evaluate(&pop, &mut fit, fitness, &mut best);
@@ -257,12 +269,30 @@ pub fn evolve(
     }
 }
 
-fn evaluate(
-    pop: &[u64],
-    fit: &mut [f64],
-    fitness: &mut dyn FnMut(u64) -> f64,
-    best: &mut (u64, f64),
-) {
+/// Buffers one GA run reuses from generation to generation.
+struct Scratch {
+    /// The selected population.
+    next: Vec<u64>,
+    /// The roulette wheel's cumulative weights.
+    cumulative: Vec<f64>,
+    /// The pairing order of crossover.
+    order: Vec<usize>,
+}
+
+impl Scratch {
+    fn new(size: usize) -> Self {
+        Scratch {
+            next: Vec::with_capacity(size),
+            cumulative: Vec::with_capacity(size),
+            order: Vec::with_capacity(size),
+        }
+    }
+}
+
+fn evaluate<F>(pop: &[u64], fit: &mut [f64], fitness: &mut F, best: &mut (u64, f64))
+where
+    F: FnMut(u64) -> f64 + ?Sized,
+{
     for (f, &c) in fit.iter_mut().zip(pop) {
         *f = fitness(c);
         if *f > best.1 {
@@ -311,26 +341,38 @@ fn apply_chaos(params: &GaParams, pop: &mut [u64], fit: &[f64], rho: u64, s: &mu
     }
 }
 
-/// Roulette wheel on f − min f + 1e-9 (generational replacement).
-fn select(pop: &[u64], fit: &[f64], rng: &mut ChaCha8Rng) -> Vec<u64> {
+/// Roulette wheel on f − min f + 1e-9 (generational replacement), into `scratch.next`.
+///
+/// The chosen slot for a draw u is the number of cumulative weights ≤ u: the weights do
+/// not decrease, so that count is the first slot whose cumulative weight exceeds u (a
+/// straight count over S_p slots, without the branches of a binary search).
+fn select(pop: &[u64], fit: &[f64], rng: &mut ChaCha8Rng, scratch: &mut Scratch) {
     let min = fit.iter().copied().fold(f64::INFINITY, f64::min);
-    let mut cumulative = Vec::with_capacity(fit.len());
+    let cumulative = &mut scratch.cumulative;
+    cumulative.clear();
     let mut total = 0.0;
     for &f in fit {
         total += f - min + 1e-9;
         cumulative.push(total);
     }
-    (0..pop.len())
-        .map(|_| {
-            let u = rng.random::<f64>() * total;
-            let k = cumulative.partition_point(|&c| c <= u).min(pop.len() - 1);
-            pop[k]
-        })
-        .collect()
+    scratch.next.clear();
+    for _ in 0..pop.len() {
+        let u = rng.random::<f64>() * total;
+        let k = cumulative.iter().filter(|&&c| c <= u).count();
+        scratch.next.push(pop[k.min(pop.len() - 1)]);
+    }
 }
 
-fn crossover(params: &GaParams, pop: &mut [u64], bits: u32, genes: usize, rng: &mut ChaCha8Rng) {
-    let mut order: Vec<usize> = (0..pop.len()).collect();
+fn crossover(
+    params: &GaParams,
+    pop: &mut [u64],
+    bits: u32,
+    genes: usize,
+    rng: &mut ChaCha8Rng,
+    order: &mut Vec<usize>,
+) {
+    order.clear();
+    order.extend(0..pop.len());
     order.shuffle(rng);
     for pair in order.chunks_exact(2) {
         if rng.random::<f64>() >= params.crossover {

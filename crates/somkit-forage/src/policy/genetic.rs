@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{ForageError, Result};
 use crate::fuzzy::{self, DispersionMemory, FuzzyParams, PullRule};
 use crate::ga::{evolve, ChaosState, GaParams, GaStreams, MAX_GENES};
-use crate::grid::{Cell, Dir8};
+use crate::grid::{Cell, Dir8, Districts};
 use crate::world::{Diagnostics, FuzzyTerms, Observation, Policy};
 
 /// Parameters of FCGA (with `fuzzy`) or PCGA (without).
@@ -172,7 +172,7 @@ impl Genetic {
 
     fn tables(&self, obs: &Observation<'_>, working: &[usize]) -> StepTables {
         let ws = obs.workspace();
-        let districts = obs.districts();
+        let districts = self.districts(obs);
         let p0 = ws.centre();
         let candidates: Vec<[Candidate; 8]> = working
             .iter()
@@ -201,14 +201,27 @@ impl Genetic {
             centre,
             width,
             diagonal: ws.diagonal(),
-            team_together: team_together(obs, working),
+            team_together: team_together(obs, districts, working),
         }
+    }
+
+    /// The districts u3 counts: FCGA's own split if it sets one, else the scenario's.
+    fn districts(&self, obs: &Observation<'_>) -> Districts {
+        fuzzy_districts(&self.params, obs)
     }
 }
 
+fn fuzzy_districts(params: &GeneticParams, obs: &Observation<'_>) -> Districts {
+    params
+        .fuzzy
+        .as_ref()
+        .and_then(|f| f.districts)
+        .unwrap_or_else(|| obs.districts())
+}
+
 /// Whether the actual cells of the `working` robots lie in one district.
-fn team_together(obs: &Observation<'_>, working: &[usize]) -> bool {
-    let (ws, districts) = (obs.workspace(), obs.districts());
+fn team_together(obs: &Observation<'_>, districts: Districts, working: &[usize]) -> bool {
+    let ws = obs.workspace();
     let mut of = working.iter().map(|&i| districts.of(&ws, obs.robots()[i]));
     let first = of.next();
     of.all(|d| Some(d) == first)
@@ -412,15 +425,16 @@ pub fn reference_fitness(
     };
     let n = cells.len();
     let codes: Vec<u8> = (0..n).map(|g| ((code >> (3 * g)) & 7) as u8).collect();
-    let districts: Vec<usize> = cells.iter().map(|&c| obs.districts().of(&ws, c)).collect();
+    let split = fuzzy_districts(params, obs);
+    let districts: Vec<usize> = cells.iter().map(|&c| split.of(&ws, c)).collect();
     let delta = fuzzy::dispersion(&cells, &ws);
     let scale = fuzzy::u1(delta, memory.0, f.width(memory.1), n, f.one_sided_u1)
         * fuzzy::u2(&codes, f.circular_u2)
-        * fuzzy::u3(&districts, obs.districts().count());
-    let candidate_u3 = fuzzy::u3(&districts, obs.districts().count());
+        * fuzzy::u3(&districts, split.count());
+    let candidate_u3 = fuzzy::u3(&districts, split.count());
     let here: Vec<usize> = working
         .iter()
-        .map(|&i| obs.districts().of(&ws, obs.robots()[i]))
+        .map(|&i| split.of(&ws, obs.robots()[i]))
         .collect();
     let together = here.iter().all(|&d| d == here[0]);
     let pull = if pull_applies(f.pull, candidate_u3, together) {

@@ -22,20 +22,19 @@ pub(super) fn section(md: &mut Markdown, f: &ForageReproduction) {
          once sensed. {} seeded layouts per experiment, the same for every method. As in the \
          paper, max, min, mean and SD are over the successful runs and the failed runs (a \
          target still unfound at the cap) are counted apart; the censored columns count them \
-         too. *Faithful* is the specification's reading of every open point; *repaired* adds \
-         reach radius 1, circular u2 (F1) and one-sided u1 (F3); *tuned* adds a field floor \
-         of 2 in FCGA's fuzzy product (its dispersal terms then rank moves where nothing is \
-         sensed) and, for both GAs, the magnitude premature test and the best chromosome of \
-         the step, chosen on seeds apart from the reported one. The crate README explains \
-         why the faithful reading fails: the plateau of eq. 1, the codes' difference in u2, \
-         the sharp self-adapted u1 and the centre pull of eq. 17.",
+         too. *Faithful* is the specification's reading of every open point; *tuned* adds \
+         reach radius 1, circular u2 (F1) and one-sided u1 (F3), a field floor of 2 in FCGA's \
+         fuzzy product (its dispersal terms then rank moves where nothing is sensed), u3 on \
+         six districts of 10 × 10 cells (N_d = 6, inside the paper's \"from 2 to 9\"; with \
+         four a robot near a target in another robot's quarter does not step in) and, for \
+         both GAs, the magnitude premature test and the best chromosome of the step, chosen \
+         on seeds apart from the reported one. The crate README explains why the faithful \
+         reading fails (the plateau of eq. 1, the codes' difference in u2, the sharp \
+         self-adapted u1 and the centre pull of eq. 17) and gives the intermediate repaired \
+         reading and the sensitivity runs of both.",
         f.runs
     ));
-    for (label, results) in [
-        ("faithful", &f.tables),
-        ("repaired", &f.tables_repaired),
-        ("tuned", &f.tables_tuned),
-    ] {
+    for (label, results) in [("faithful", &f.tables), ("tuned", &f.tables_tuned)] {
         for r in results {
             experiment(md, r, label);
         }
@@ -74,13 +73,7 @@ fn sensitivity(md: &mut Markdown, f: &ForageReproduction) {
         "On the layouts of experiment 4.1. The paper's R_t means are printed in its text; its \
          w1/w2 means are read off its Fig. 18 (it prints none).",
     );
-    let mut t = Table::new([
-        "setting",
-        "paper (10 runs)",
-        "ours, faithful",
-        "ours, repaired",
-        "ours, tuned",
-    ]);
+    let mut t = Table::new(["setting", "paper (10 runs)", "ours, tuned"]);
     let find = |list: &[ExperimentResult], e: &Experiment| {
         list.iter().find(|r| r.experiment == e.name()).cloned()
     };
@@ -89,8 +82,6 @@ fn sensitivity(md: &mut Markdown, f: &ForageReproduction) {
         t.row([
             format!("R_t = {r_t}"),
             format!("{} / {failed}", num(mean, 1)),
-            mean_failed(find(&f.sensitivity, &e).as_ref()),
-            mean_failed(find(&f.sensitivity_repaired, &e).as_ref()),
             mean_failed(find(&f.sensitivity_tuned, &e).as_ref()),
         ]);
     }
@@ -99,8 +90,6 @@ fn sensitivity(md: &mut Markdown, f: &ForageReproduction) {
         t.row([
             format!("w1 = {w1}, w2 = {w2}"),
             format!("≈ {} / 0", num(mean, 1)),
-            mean_failed(find(&f.sensitivity, &e).as_ref()),
-            mean_failed(find(&f.sensitivity_repaired, &e).as_ref()),
             mean_failed(find(&f.sensitivity_tuned, &e).as_ref()),
         ]);
     }
