@@ -8,7 +8,8 @@
 //! in one district, `mag` the magnitude premature test, `rel` a relative ε, `best` the
 //! best-ever output, `final` the final population's best, `nochaos`, `elite` chaos keeps the elite, `gene` crossover at gene
 //! boundaries, `perbit` per-bit mutation, `l=N` the memory, `w2=X`, `floor=X` the field
-//! floor of the fuzzy product, `sw=X` the least width of u1's Gaussian, `repaired`,
+//! floor of the fuzzy product, `sw=X` the least width of u1's Gaussian, `sg=X` the σ under
+//! which u1 is 1, `repaired`,
 //! `calibrated` and `tuned` the presets, `pcga` to run PCGA with the same GA options as
 //! FCGA, and `pcga0` to run PCGA with the preset's own. Without variants a standard list
 //! runs.
@@ -69,6 +70,9 @@ fn variant(spec: &str) -> Result<(MethodConfig, Method), String> {
             t if t.starts_with("l=") => f.memory = t[2..].parse().map_err(|e| format!("{e}"))?,
             t if t.starts_with("floor=") => {
                 f.field_floor = t[6..].parse().map_err(|e| format!("{e}"))?
+            }
+            t if t.starts_with("sg=") => {
+                f.sigma_guard = t[3..].parse().map_err(|e| format!("{e}"))?
             }
             t if t.starts_with("sw=") => {
                 f.min_width = t[3..].parse().map_err(|e| format!("{e}"))?

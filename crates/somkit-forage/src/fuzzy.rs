@@ -65,6 +65,10 @@ pub struct FuzzyParams {
     /// N_d ≤ n ("set as from 2 to 9 always"), which its 3-robot experiments with N_d = 4
     /// break; `Some` reads the text instead, e.g. 2 × 1 (N_d = 2) for three robots.
     pub districts: Option<Districts>,
+    /// σ below which u1 is 1, the memory holding no information about the dispersion
+    /// (default [`SIGMA_GUARD`] = 1e-6, R10). A larger guard also frees a team whose
+    /// dispersion has hardly changed over the last l steps.
+    pub sigma_guard: f64,
 }
 
 /// When the w2·u4 term of eq. (18) is added.
@@ -95,6 +99,7 @@ impl Default for FuzzyParams {
             field_floor: 0.0,
             min_width: 0.0,
             districts: None,
+            sigma_guard: SIGMA_GUARD,
         }
     }
 }
@@ -123,6 +128,13 @@ impl FuzzyParams {
                 reason: "must be finite and non-negative",
             });
         }
+        if !(self.sigma_guard.is_finite() && self.sigma_guard >= SIGMA_GUARD) {
+            return Err(ForageError::InvalidParameter {
+                name: "fuzzy.sigma_guard",
+                value: self.sigma_guard.to_string(),
+                reason: "must be finite and at least 1e-6",
+            });
+        }
         if let Some(d) = &self.districts {
             d.check()?;
         }
@@ -136,11 +148,11 @@ impl FuzzyParams {
         Ok(())
     }
 
-    /// The width u1 uses for the memory's σ: σ itself below [`SIGMA_GUARD`] (u1 is then
-    /// 1), and at least [`FuzzyParams::min_width`] otherwise.
+    /// The width u1 uses for the memory's σ: 0 below [`FuzzyParams::sigma_guard`] (u1 is
+    /// then 1), and at least [`FuzzyParams::min_width`] otherwise.
     pub fn width(&self, sigma: f64) -> f64 {
-        if sigma < SIGMA_GUARD {
-            sigma
+        if sigma < self.sigma_guard {
+            0.0
         } else {
             sigma.max(self.min_width)
         }

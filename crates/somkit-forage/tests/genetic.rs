@@ -308,6 +308,10 @@ fn the_least_width_of_u1_applies_only_once_the_memory_holds_information() {
     assert_eq!(f.width(0.0), 0.0, "R10: no information yet, u1 = 1");
     assert_eq!(f.width(1e-3), 0.02);
     assert_eq!(f.width(0.05), 0.05);
+    f.sigma_guard = 0.01;
+    assert_eq!(f.width(5e-3), 0.0, "below the guard, u1 = 1");
+    assert_eq!(u1(0.1, 0.3, f.width(5e-3), 3, false), 1.0);
+    assert_eq!(f.width(0.05), 0.05);
     for bad in [-1.0, f64::NAN, f64::INFINITY] {
         let mut g = FuzzyParams {
             min_width: bad,
@@ -317,6 +321,9 @@ fn the_least_width_of_u1_applies_only_once_the_memory_holds_information() {
         g.min_width = 0.0;
         g.field_floor = bad;
         assert!(g.check().is_err(), "field_floor {bad}");
+        g.field_floor = 0.0;
+        g.sigma_guard = bad;
+        assert!(g.check().is_err(), "sigma_guard {bad}");
     }
 }
 
