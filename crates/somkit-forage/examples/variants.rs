@@ -4,7 +4,7 @@
 //!
 //! A variant is a `+`-joined list of options applied to the defaults (`faithful` is none):
 //! `r1` reach radius 1 (R1), `F1` circular u2, `F2` penalty outside the product, `F3`
-//! one-sided u1, `F4c` / `F4t` the centre pull only while the candidate / the actual team is
+//! one-sided u1 (`F3off` two-sided), `F4c` / `F4t` the centre pull only while the candidate / the actual team is
 //! in one district, `mag` the magnitude premature test, `rel` a relative ε, `best` the
 //! best-ever output, `final` the final population's best, `nochaos`, `elite` chaos keeps the elite, `gene` crossover at gene
 //! boundaries, `perbit` per-bit mutation, `l=N` the memory, `w2=X`, `floor=X` the field
@@ -51,6 +51,7 @@ fn variant(spec: &str) -> Result<(MethodConfig, Method), String> {
             "F1" => f.circular_u2 = true,
             "F2" => f.penalty_outside = true,
             "F3" => f.one_sided_u1 = true,
+            "F3off" => f.one_sided_u1 = false,
             "F4c" => f.pull = PullRule::CandidateTogether,
             "F4t" => f.pull = PullRule::TeamTogether,
             "mag" => c.fcga.ga.premature_test = PrematureTest::Magnitude,
