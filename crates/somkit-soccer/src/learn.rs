@@ -18,7 +18,7 @@ use somkit_rbf::{Centres, KMeans, RbfNetwork, RbfParams, Rows, Width};
 use crate::decision::{Encoding, RandomShot, Shooter};
 use crate::error::{Result, SoccerError};
 use crate::params::{RecordAt, SimParams};
-use crate::sim::{shoot, trial_rng, Situation, Trial};
+use crate::sim::{shoot, trial_rng, Situation, Trial, P2};
 
 /// The successful shots of a collection run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -45,6 +45,18 @@ impl Collection {
     }
 }
 
+/// A goal of a collection run, before it is encoded: what [`Collection::from_goals`] needs
+/// for any [`Encoding`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Goal {
+    /// The trial.
+    pub trial: Trial,
+    /// The random heading that scored, rad.
+    pub heading: f64,
+    /// The defenders' positions when the ball reached the trigger distance.
+    pub defenders_at_trigger: [P2; 2],
+}
+
 /// Plays `trials` random shots (trial i from [`Trial::nth`] with `seed`) and keeps the
 /// goals.
 ///
@@ -56,36 +68,51 @@ impl Collection {
 /// # Ok::<(), somkit_soccer::SoccerError>(())
 /// ```
 pub fn collect(p: &SimParams, encoding: &Encoding, trials: usize, seed: u64) -> Result<Collection> {
+    let goals = collect_goals(p, trials, seed)?;
+    Ok(Collection::from_goals(p, &goals, trials, encoding))
+}
+
+/// The goals of [`collect`]'s random shots, in trial order, before encoding: runs that
+/// learn in different frames from the same shots play them once.
+pub fn collect_goals(p: &SimParams, trials: usize, seed: u64) -> Result<Vec<Goal>> {
     p.check()?;
-    let rows: Vec<Option<([f64; 4], f64)>> = (0..trials as u64)
+    let goals: Vec<Option<Goal>> = (0..trials as u64)
         .into_par_iter()
         .map(|i| {
             let trial = Trial::nth(p, seed, i);
-            let s = &trial.situation;
-            let heading = RandomShot.aim(p, s, &mut trial_rng(seed, i, 1));
+            let heading = RandomShot.aim(p, &trial.situation, &mut trial_rng(seed, i, 1));
             let shot = shoot(p, &trial, heading, 0);
-            shot.outcome.is_goal().then(|| {
-                let defenders = match p.record_at {
-                    RecordAt::Decision => s.defenders,
-                    RecordAt::Trigger => shot.defenders_at_trigger,
-                };
-                let x = encoding.inputs(p, s.ball, defenders);
-                (x, encoding.frame.angle(s, heading) / std::f64::consts::PI)
+            shot.outcome.is_goal().then_some(Goal {
+                trial,
+                heading,
+                defenders_at_trigger: shot.defenders_at_trigger,
             })
         })
         .collect();
-    let mut inputs = Vec::new();
-    let mut angles = Vec::new();
-    for (x, a) in rows.into_iter().flatten() {
-        inputs.extend(x);
-        angles.push(a);
+    Ok(goals.into_iter().flatten().collect())
+}
+
+impl Collection {
+    /// The training set of `goals`, collected in `trials` random shots, in `encoding`.
+    pub fn from_goals(p: &SimParams, goals: &[Goal], trials: usize, encoding: &Encoding) -> Self {
+        let mut inputs = Vec::with_capacity(4 * goals.len());
+        let mut angles = Vec::with_capacity(goals.len());
+        for g in goals {
+            let s = &g.trial.situation;
+            let defenders = match p.record_at {
+                RecordAt::Decision => s.defenders,
+                RecordAt::Trigger => g.defenders_at_trigger,
+            };
+            inputs.extend(encoding.inputs(p, s.ball, defenders));
+            angles.push(encoding.frame.angle(s, g.heading) / std::f64::consts::PI);
+        }
+        Collection {
+            trials,
+            inputs,
+            angles,
+            encoding: *encoding,
+        }
     }
-    Ok(Collection {
-        trials,
-        inputs,
-        angles,
-        encoding: *encoding,
-    })
 }
 
 fn non_empty(c: &Collection) -> Result<()> {

@@ -45,6 +45,8 @@ pub use decision::{
 };
 pub use error::{Result, SoccerError};
 pub use evaluate::{calibrate, evaluate, wilson, Rate};
-pub use learn::{collect, Collection, RbfSettings, RbfShooter, SomSettings, SomShooter};
+pub use learn::{
+    collect, collect_goals, Collection, Goal, RbfSettings, RbfShooter, SomSettings, SomShooter,
+};
 pub use params::{RecordAt, RotationDraw, SimParams, CALIBRATED_DEFENDER_SPEED};
 pub use sim::{shoot, Outcome, Shot, Situation, Trial, P2};

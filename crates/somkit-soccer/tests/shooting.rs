@@ -1,8 +1,8 @@
 use somkit_soccer::sim::{shoot, trial_rng, wrap, GOAL_CENTRE};
 use somkit_soccer::{
-    collect, evaluate, Collection, Encoding, GoalCentre, Outcome, RandomShot, RbfSettings,
-    RbfShooter, Shooter, ShotFrame, SimParams, Situation, SoccerError, SomSettings, SomShooter,
-    Trial, WidestGap, P2,
+    collect, collect_goals, evaluate, Collection, Encoding, GoalCentre, Outcome, RandomShot,
+    RbfSettings, RbfShooter, Shooter, ShotFrame, SimParams, Situation, SoccerError, SomSettings,
+    SomShooter, Trial, WidestGap, P2,
 };
 
 fn empty_field(ball: P2) -> Trial {
@@ -230,4 +230,20 @@ fn bad_input_gets_clear_errors() {
     )
     .unwrap_err();
     assert!(matches!(err, SoccerError::Rbf(_)), "{err}");
+}
+
+#[test]
+fn one_set_of_goals_serves_every_encoding() {
+    let p = SimParams::default();
+    let goals = collect_goals(&p, 300, 4).unwrap();
+    assert!(goals.iter().all(|g| g.trial.situation.ball.x > 0.0));
+    for frame in [ShotFrame::Field, ShotFrame::RelativeToGoal] {
+        let enc = Encoding {
+            frame,
+            ..Encoding::default()
+        };
+        let c = Collection::from_goals(&p, &goals, 300, &enc);
+        assert_eq!(c, collect(&p, &enc, 300, 4).unwrap());
+        assert_eq!(c.goals(), goals.len());
+    }
 }

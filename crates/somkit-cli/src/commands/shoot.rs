@@ -13,7 +13,7 @@ use somkit_soccer::{Collection, ShotFrame};
 
 use crate::args::Common;
 use crate::experiments::shooting::{
-    collection_table, experiment, results_table, sweep_table, ShootPlan, ShootResult,
+    collection_table, experiment, results_table, sweep_table, ShootMemo, ShootPlan, ShootResult,
 };
 use crate::output::{print_json, OutDir};
 use crate::progress::Progress;
@@ -135,7 +135,7 @@ pub fn run(args: ShootArgs) -> Result<()> {
     let progress = Progress::new(args.common.output.quiet || args.common.output.json);
     let out = OutDir::new(args.common.out_dir("out/shoot"), args.common.output.svg);
     out.begin("shoot")?;
-    let result = experiment(&plan, collection, &out, &progress)?;
+    let result = experiment(&plan, collection, &out, &progress, &ShootMemo::default())?;
     let path = out.write_json("shoot.json", &result)?;
     out.commit()?;
     if args.common.output.json {

@@ -7,6 +7,9 @@
 //! Seeds: the collection plays trials of `seed`, evaluation set k those of `seed + 1 + k`
 //! (so the default seed 1 gives the crate README's sets 1, 2 and 3); the unit sweep plays
 //! the last set.
+//!
+//! Runs on the same seeds share what does not depend on their frame through a
+//! [`ShootMemo`]: the collection's shots and the baselines' rates are computed once.
 
 use std::time::Instant;
 
@@ -14,7 +17,7 @@ use anyhow::{bail, Context, Result};
 use serde::Serialize;
 use somkit_soccer::sim::trial_rng;
 use somkit_soccer::{
-    collect, evaluate, paper, shoot, Collection, Encoding, GoalCentre, Outcome, RandomShot, Rate,
+    evaluate, paper, shoot, Collection, Encoding, GoalCentre, Outcome, RandomShot, Rate,
     RbfSettings, RbfShooter, Shooter, ShotFrame, SimParams, SomSettings, SomShooter, Trial,
     WidestGap,
 };
@@ -26,6 +29,10 @@ use somkit_viz::{
 use crate::output::OutDir;
 use crate::progress::Progress;
 use crate::table::Table;
+
+mod memo;
+
+pub use memo::ShootMemo;
 
 /// Everything one shooting run does.
 #[derive(Debug, Clone, Serialize)]
@@ -53,6 +60,9 @@ pub const MAX_TRIALS: usize = 1_000_000;
 
 /// The most example trials drawn.
 pub const MAX_PICTURES: usize = 20;
+
+/// The shooters first in the list, which learn from the collection.
+const LEARNED: usize = 2;
 
 impl ShootPlan {
     /// Checks the sizes.
@@ -144,12 +154,14 @@ pub struct ShootResult {
 }
 
 /// Runs the experiment; `collection` is a training set read from a file, else one is
-/// collected (and written to `collection.json`).
+/// collected (and written to `collection.json`); `memo` holds what other runs already
+/// computed.
 pub fn experiment(
     plan: &ShootPlan,
     collection: Option<Collection>,
     out: &OutDir,
     progress: &Progress,
+    memo: &ShootMemo,
 ) -> Result<ShootResult> {
     plan.check()?;
     let p = SimParams::default();
@@ -167,7 +179,8 @@ pub fn experiment(
         }
         None => {
             progress.note(format!("collecting {} random shots", plan.collect));
-            let c = collect(&p, &plan.encoding(), plan.collect, plan.seed)?;
+            let goals = memo.goals(&p, plan.collect, plan.seed)?;
+            let c = Collection::from_goals(&p, &goals, plan.collect, &plan.encoding());
             out.write_json("collection.json", &c)?;
             c
         }
@@ -194,8 +207,9 @@ pub fn experiment(
         (&GoalCentre, "centre"),
         (&WidestGap, "gap"),
     ];
-    let rates = evaluate_all(plan, &p, &shooters, progress)?;
-    let sweep = sweep(plan, &data, &p, progress)?;
+    let rates = evaluate_all(plan, &p, &shooters, progress, memo)?;
+    let rbf_rates = rates.iter().find(|r| r.stem == "rbf");
+    let sweep = sweep(plan, &data, &p, rbf_rates, progress)?;
     let evaluate_s = start.elapsed().as_secs_f64();
     let sweep_picture = draw_sweep(out, &sweep, &rates)?;
     let mut shot_pictures = Vec::new();
@@ -222,22 +236,31 @@ pub fn experiment(
     })
 }
 
-/// Every shooter on every evaluation set.
+/// Every shooter on every evaluation set; the first two learned from the collection, the
+/// others (the baselines) are the same in every frame and come from `memo` when another run
+/// played them.
 fn evaluate_all(
     plan: &ShootPlan,
     p: &SimParams,
     shooters: &[(&dyn Shooter, &'static str)],
     progress: &Progress,
+    memo: &ShootMemo,
 ) -> Result<Vec<ShooterRates>> {
     let mut out = Vec::new();
-    for &(s, stem) in shooters {
+    for (i, &(s, stem)) in shooters.iter().enumerate() {
         progress.note(format!("evaluating {}", s.name()));
         let rates = plan
             .trials
             .iter()
             .enumerate()
-            .map(|(k, &n)| evaluate(s, p, n, plan.set_seed(k)))
-            .collect::<Result<Vec<_>, _>>()?;
+            .map(|(k, &n)| {
+                if i < LEARNED {
+                    Ok(evaluate(s, p, n, plan.set_seed(k))?)
+                } else {
+                    memo.baseline((s, stem), p, n, plan.set_seed(k))
+                }
+            })
+            .collect::<Result<Vec<_>>>()?;
         out.push(ShooterRates {
             shooter: s.name(),
             stem,
@@ -258,10 +281,13 @@ fn train_rbf(data: &Collection, units: usize) -> Result<RbfShooter> {
     .with_context(|| format!("training the RBF network with {units} units"))
 }
 
+/// The RBF network with each unit count of the sweep on the last set; the plan's own count
+/// is the network `rbf` was evaluated with, trained the same way, so its rate is reused.
 fn sweep(
     plan: &ShootPlan,
     data: &Collection,
     p: &SimParams,
+    rbf: Option<&ShooterRates>,
     progress: &Progress,
 ) -> Result<Vec<SweepPoint>> {
     let last = plan.trials.len() - 1;
@@ -275,11 +301,11 @@ fn sweep(
     plan.sweep
         .iter()
         .map(|&units| {
-            let net = train_rbf(data, units)?;
-            Ok(SweepPoint {
-                units,
-                rate: evaluate(&net, p, trials, seed)?,
-            })
+            let rate = match rbf.and_then(|r| r.rates.last()) {
+                Some(r) if units == plan.units => r.clone(),
+                _ => evaluate(&train_rbf(data, units)?, p, trials, seed)?,
+            };
+            Ok(SweepPoint { units, rate })
         })
         .collect()
 }

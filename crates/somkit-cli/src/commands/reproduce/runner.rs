@@ -16,7 +16,7 @@ use crate::datasets::DataDir;
 use crate::experiments::colours::ColoursResult;
 use crate::experiments::digits::DigitsResult;
 use crate::experiments::forage::{self, ForageReproduction};
-use crate::experiments::shooting::{self, ShootResult};
+use crate::experiments::shooting::{self, ShootMemo, ShootResult};
 use crate::experiments::{colours, digits};
 use crate::output::OutDir;
 use crate::progress::Progress;
@@ -157,11 +157,13 @@ fn shooting_part(
     progress: &Progress,
 ) -> Result<Vec<ShootResult>> {
     progress.note("Shooting past two defenders (Yang et al. 2007, section 4)");
+    // The frames share the collection's shots and the baselines' rates.
+    let memo = ShootMemo::default();
     plan.shooting
         .iter()
         .map(|p| {
             let dir = out.sub(folder(p.frame));
-            shooting::experiment(p, None, &dir, progress)
+            shooting::experiment(p, None, &dir, progress, &memo)
         })
         .collect()
 }
