@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! cargo run --release -p somkit-assign --example tune_tour -- [--rho R] [--epochs E]
-//!     [--mu0 A] [--mu1 B] [--g0 G] [--g1 H] [--petals true|false] [--balance B] [--runs R]
+//!     [--mu0 A] [--mu1 B] [--g0 G] [--g1 H] [--petals true|false] [--balance B] [--spin true|false] [--runs R]
 //!     [--sizes 100,200,500]
 //!     [--seeds 3]
 //! ```
@@ -60,6 +60,7 @@ fn main() {
             "--petals" => p.petals = v.parse().expect("--petals true|false"),
             "--balance" => p.balance = v.parse().expect("--balance B"),
             "--runs" => p.runs = v.parse().expect("--runs R"),
+            "--spin" => p.spin = v.parse().expect("--spin true|false"),
             "--sizes" => sizes = v.split(',').map(|s| s.parse().expect("a size")).collect(),
             "--seeds" => seeds = v.parse().expect("--seeds S"),
             other => panic!("unknown argument {other}"),

@@ -568,3 +568,44 @@ fn elastic_tour_runs_keep_the_best() {
         assert!(b.evaluation.max <= a.evaluation.max, "case {case}");
     }
 }
+
+/// Turning the petals' start by a seeded angle keeps the routes valid and is fixed by the
+/// seed, and every seed's order visits every city once.
+#[test]
+fn elastic_tour_spin_is_seeded() {
+    let mut r = ChaCha8Rng::seed_from_u64(18);
+    for case in 0..6 {
+        let n = r.random_range(10..40);
+        let m = r.random_range(2..=4);
+        let inst = random_instance(&mut r, n, m, case % 2 == 0);
+        let spun = som::TourParams {
+            petals: true,
+            balance: 1.0,
+            spin: true,
+            epochs: 40,
+            seed: case,
+            ..som::TourParams::default()
+        };
+        let a = som::tour(&inst, Objective::MinMax, &spun).unwrap();
+        let b = som::tour(&inst, Objective::MinMax, &spun).unwrap();
+        assert_eq!(inst.check(&a.routes).unwrap(), a.evaluation, "case {case}");
+        assert_eq!(a.routes, b.routes, "case {case}");
+        let orders: Vec<Vec<usize>> = (0..4)
+            .map(|seed| {
+                som::tour_order(
+                    &inst,
+                    &som::TourParams {
+                        seed,
+                        ..spun.clone()
+                    },
+                )
+                .unwrap()
+            })
+            .collect();
+        for order in &orders {
+            let mut sorted = order.clone();
+            sorted.sort_unstable();
+            assert_eq!(sorted, (1..=n).collect::<Vec<_>>(), "case {case}");
+        }
+    }
+}

@@ -14,9 +14,17 @@ use crate::som::KmNeuronParams;
 /// against 1.039 without, 1.041 at 2).
 pub const TOUR_BALANCE: f64 = 1.0;
 
-/// The elastic tour's runs in the methods (best of four: 1.014 of the descent's longest
-/// route on the generated instances, against 1.034 for one run).
-pub const TOUR_RUNS: usize = 4;
+/// The elastic tour's runs in the methods: the best of 24 short runs, each with its petals
+/// turned by a seeded angle (chosen with `examples/tune_tour.rs` on generated instances,
+/// 200 and 500 cities: the longest route 0.9875 of the descent's, against 1.0014 for the
+/// best of 4 runs of 300 epochs, the same time as 12 runs of 100; see
+/// [`TOUR_EPOCHS`]).
+pub const TOUR_RUNS: usize = 24;
+
+/// The elastic tour's epochs per run in the methods (100: shorter runs and more of them
+/// gave more than longer ones: best of 12 × 100 epochs 0.9931, of 4 × 300 1.0014, of
+/// 12 × 300 0.9935, of 24 × 50 0.9920).
+pub const TOUR_EPOCHS: usize = 100;
 
 /// A routing method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -36,7 +44,8 @@ pub enum Method {
     RingSomLs,
     /// The elastic tour: one SOM ring through every city (pinned to the depot at m
     /// neurons for min-max, the petals balanced), cut into m routes by the exact split for
-    /// the objective; the best of [`TOUR_RUNS`] seeds.
+    /// the objective; the best of [`TOUR_RUNS`] seeds of [`TOUR_EPOCHS`] epochs each (for
+    /// min-max each run turns the petals' start by a seeded angle).
     TourSom,
     /// The elastic tour followed by the local search.
     TourSomLs,
@@ -179,12 +188,15 @@ pub fn run(inst: &MtspInstance, method: Method, params: &RunParams) -> Result<Ru
         }
         Method::TourSom | Method::TourSomLs => {
             // The flower of m petals, balanced, for min-max; one free ring for min-sum.
-            // The best of four runs (seeds seed..seed + 3), their time counted.
+            // The best of TOUR_RUNS short runs (seeds seed, seed + 1, ...), their time
+            // counted; for min-max each run turns the petals' start.
             let minmax = obj == Objective::MinMax;
             let tour_params = TourParams {
                 seed: params.seed,
                 petals: minmax,
                 balance: if minmax { TOUR_BALANCE } else { 0.0 },
+                spin: minmax,
+                epochs: TOUR_EPOCHS,
                 runs: TOUR_RUNS,
                 ..TourParams::default()
             };

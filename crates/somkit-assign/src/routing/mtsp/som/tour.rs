@@ -18,11 +18,14 @@
 //! and back to the depot: exactly for the objective and the route-size bounds over the
 //! rotations of the cycle (for min-max without bounds, over every rotation).
 //!
+//! With [`TourParams::spin`] each run turns the petals' start by a seeded angle, and
+//! [`TourParams::runs`] keeps the best split of several seeded runs.
+//!
 //! The defaults were chosen on generated instances (uniform and clustered, 100–1,000
 //! cities), none of the benchmarks'.
 
 use rand::seq::SliceRandom;
-use rand::SeedableRng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::{bounding_box, SomRoutes};
@@ -58,6 +61,10 @@ pub struct TourParams {
     /// (at least 0.1 times) in the choice of the winner, as in the rings' competition of
     /// Somhom, Modares & Enkawa (1999): long petals give cities away, short ones take them.
     pub balance: f64,
+    /// Whether each run turns the petals' start (with [`TourParams::petals`]) by a
+    /// seeded random angle, so that runs differ in more than their presentation order
+    /// (default false: the first petal's centre at half a petal's angle).
+    pub spin: bool,
     /// Independent runs, with seeds `seed`, `seed + 1`, …; the best split is kept
     /// (default 1).
     pub runs: usize,
@@ -76,6 +83,7 @@ impl Default for TourParams {
             g1: 0.5,
             petals: false,
             balance: 0.0,
+            spin: false,
             runs: 1,
             seed: 0,
         }
@@ -180,8 +188,13 @@ pub fn tour(inst: &MtspInstance, objective: Objective, params: &TourParams) -> R
 pub fn tour_order(inst: &MtspInstance, params: &TourParams) -> Result<Vec<usize>> {
     params.check()?;
     let pins = if params.petals { inst.salesmen() } else { 0 };
-    let mut net = Ring::new(inst.points(), params.neurons_per_node, pins);
     let mut rng = ChaCha8Rng::seed_from_u64(params.seed);
+    let turn = if params.spin {
+        rng.random_range(0.0..1.0)
+    } else {
+        0.5
+    };
+    let mut net = Ring::new(inst.points(), params.neurons_per_node, pins, turn);
     let mut order: Vec<usize> = (0..net.nodes.len()).collect();
     let size = net.w.len() as f64;
     let g_start = (params.g0 * size).max(params.g1);
@@ -192,10 +205,11 @@ pub fn tour_order(inst: &MtspInstance, params: &TourParams) -> Result<Vec<usize>
         let mu = params.mu0 * (params.mu1 / params.mu0).powf(f);
         order.shuffle(&mut rng);
         net.balance(params.balance);
+        let kernel = Kernel::new(mu, g, net.w.len());
         for &c in &order {
             let x = net.nodes[c];
             let j = net.biased_winner(x);
-            net.pull(j, x, mu, g);
+            net.pull(j, x, &kernel);
         }
     }
     let cycle = net.order();
@@ -220,12 +234,14 @@ struct Ring {
     petal_of: Vec<usize>,
     /// Every petal's factor on the squared distance in the choice of the winner.
     bias: Vec<f64>,
+    /// Every neuron's factor: its petal's.
+    neuron_bias: Vec<f64>,
 }
 
 impl Ring {
     /// The ring of ⌈ρ·N⌉ neurons (N nodes, node 0 the depot), with `pins` neurons held at
-    /// the depot (0: a free ring).
-    fn new(points: &[Point], neurons_per_node: f64, pins: usize) -> Self {
+    /// the depot (0: a free ring), the petals turned by `turn` of a petal's angle.
+    fn new(points: &[Point], neurons_per_node: f64, pins: usize, turn: f64) -> Self {
         let (lo, hi) = bounding_box(points);
         let side = (hi.x - lo.x).max(hi.y - lo.y);
         let unit = if side > 0.0 { side } else { 1.0 };
@@ -251,7 +267,7 @@ impl Ring {
                 })
                 .collect()
         } else {
-            petal_start(nodes[0], size, pins, &mut pinned)
+            petal_start(nodes[0], size, pins, turn, &mut pinned)
         };
         let petals = pins.max(1);
         let mut petal_of = vec![0; size];
@@ -268,6 +284,7 @@ impl Ring {
             pinned,
             petal_of,
             bias: vec![1.0; petals],
+            neuron_bias: vec![1.0; size],
         }
     }
 
@@ -289,14 +306,17 @@ impl Ring {
             let f = (1.0 + beta * (l - mean) / mean).max(0.1);
             *b = f * f;
         }
+        for (nb, &p) in self.neuron_bias.iter_mut().zip(&self.petal_of) {
+            *nb = self.bias[p];
+        }
     }
 
     /// The neuron nearest x with every petal's bias on the squared distance (ties: the
     /// lowest index).
     fn biased_winner(&self, x: Point) -> usize {
         let mut best = (f64::INFINITY, 0);
-        for (j, y) in self.w.iter().enumerate() {
-            let d = y.distance_squared(x) * self.bias[self.petal_of[j]];
+        for (j, (y, b)) in self.w.iter().zip(&self.neuron_bias).enumerate() {
+            let d = y.distance_squared(x) * b;
             if d < best.0 {
                 best = (d, j);
             }
@@ -316,20 +336,22 @@ impl Ring {
         best.1
     }
 
-    /// Moves neuron j and its ring neighbours towards x.
-    fn pull(&mut self, j: usize, x: Point, mu: f64, g: f64) {
-        let n = self.w.len() as isize;
-        let reach = ((3.0 * g).ceil() as isize).min((n - 1) / 2);
-        let inv_g2 = 1.0 / (g * g);
-        for off in -reach..=reach {
-            let q = (j as isize + off).rem_euclid(n) as usize;
-            if self.pinned[q] {
-                continue;
+    /// Moves neuron j and its ring neighbours towards x by the kernel's factors.
+    fn pull(&mut self, j: usize, x: Point, kernel: &Kernel) {
+        let n = self.w.len();
+        let reach = kernel.factors.len() - 1;
+        let mut q = (j + n - reach) % n;
+        for off in 0..=2 * reach {
+            if !self.pinned[q] {
+                let f = kernel.factors[off.abs_diff(reach)];
+                let y = &mut self.w[q];
+                y.x += f * (x.x - y.x);
+                y.y += f * (x.y - y.y);
             }
-            let f = mu * (-((off * off) as f64) * inv_g2).exp();
-            let y = &mut self.w[q];
-            y.x += f * (x.x - y.x);
-            y.y += f * (x.y - y.y);
+            q += 1;
+            if q == n {
+                q = 0;
+            }
         }
     }
 
@@ -353,16 +375,39 @@ impl Ring {
     }
 }
 
+/// One epoch's neighbourhood: μ·exp(−d²/G²) for the lateral distances d = 0, 1, …, cut
+/// at 3G (and at half the ring, so that each neuron moves once).
+struct Kernel {
+    factors: Vec<f64>,
+}
+
+impl Kernel {
+    fn new(mu: f64, g: f64, neurons: usize) -> Self {
+        let reach = ((3.0 * g).ceil() as usize).min((neurons - 1) / 2);
+        let inv_g2 = 1.0 / (g * g);
+        let factors = (0..=reach)
+            .map(|d| mu * (-((d * d) as f64) * inv_g2).exp())
+            .collect();
+        Kernel { factors }
+    }
+}
+
 /// The flower's start: `pins` neurons at the depot, evenly spaced round a ring of `size`,
 /// each petal between two of them a small circle through the depot, the petals' centres
-/// spread evenly round it.
-fn petal_start(depot: Point, size: usize, pins: usize, pinned: &mut [bool]) -> Vec<Point> {
+/// spread evenly round it, the first at `turn` of a petal's angle.
+fn petal_start(
+    depot: Point,
+    size: usize,
+    pins: usize,
+    turn: f64,
+    pinned: &mut [bool],
+) -> Vec<Point> {
     let radius = 0.05;
     let pin = |p: usize| p * size / pins;
     let mut w = Vec::with_capacity(size);
     for p in 0..pins {
         let (from, to) = (pin(p), pin(p + 1));
-        let theta = std::f64::consts::TAU * (p as f64 + 0.5) / pins as f64;
+        let theta = std::f64::consts::TAU * (p as f64 + turn) / pins as f64;
         let centre = Point::new(
             depot.x + radius * theta.cos(),
             depot.y + radius * theta.sin(),
@@ -379,4 +424,48 @@ fn petal_start(depot: Point, size: usize, pins: usize, pinned: &mut [bool]) -> V
         }
     }
     w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::Rng;
+
+    /// The pull with the epoch's kernel moves exactly the neurons, by exactly the factors,
+    /// of the direct formula μ·exp(−d²/G²) over the lateral offsets −R..=R.
+    #[test]
+    fn pull_matches_the_formula() {
+        let mut r = ChaCha8Rng::seed_from_u64(21);
+        for case in 0..30 {
+            let n = r.random_range(2..40);
+            let pts: Vec<Point> = (0..n)
+                .map(|_| Point::new(r.random_range(0.0..10.0), r.random_range(0.0..10.0)))
+                .collect();
+            let pins = [0, 1, 3][case % 3].min(n);
+            let mut net = Ring::new(&pts, r.random_range(1.0..3.0), pins, 0.5);
+            let (mu, g) = (r.random_range(0.05..1.0), r.random_range(0.3..30.0));
+            let size = net.w.len() as isize;
+            let kernel = Kernel::new(mu, g, net.w.len());
+            for _ in 0..5 {
+                let j = r.random_range(0..net.w.len());
+                let x = Point::new(r.random_range(0.0..1.0), r.random_range(0.0..1.0));
+                let mut expected = net.w.clone();
+                let reach = ((3.0 * g).ceil() as isize).min((size - 1) / 2);
+                for off in -reach..=reach {
+                    let q = (j as isize + off).rem_euclid(size) as usize;
+                    if net.pinned[q] {
+                        continue;
+                    }
+                    let f = mu * (-((off * off) as f64) / (g * g)).exp();
+                    let y = &mut expected[q];
+                    y.x += f * (x.x - y.x);
+                    y.y += f * (x.y - y.y);
+                }
+                net.pull(j, x, &kernel);
+                for (a, b) in net.w.iter().zip(&expected) {
+                    assert!(a.distance(*b) <= 1e-12, "case {case}: {a:?} vs {b:?}");
+                }
+            }
+        }
+    }
 }
