@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 use somkit::projection::Projection;
-use somkit::{ClusterCount, Samples, Som, Topology, TopologySettings, WardTree};
+use somkit::{BestMatches, ClusterCount, Samples, Som, Topology, TopologySettings, WardTree};
 
 use crate::encode::{self, Packed};
 use crate::error::Result;
@@ -105,7 +105,9 @@ struct PaletteData {
 
 pub(crate) fn analyse(page: &Explorer) -> Result<Analysis> {
     let (som, data) = (page.som, page.data);
-    let bmus = som.bmus(data)?;
+    // One search serves the page's units, the quality and the combined error.
+    let matches = som.best_matches(data)?;
+    let bmus = matches.bmus();
     let (ward, clusters) = clusters(som, page.max_clusters, page.chosen_up_to)?;
     let chosen = clusters.k;
     let page_data = PageData {
@@ -124,7 +126,7 @@ pub(crate) fn analyse(page: &Explorer) -> Result<Analysis> {
         projection: projection(som, data)?,
         ward,
         clusters,
-        measures: measures(page)?,
+        measures: measures(page, &matches)?,
         history: &page.history,
         palette: PaletteData {
             sequential: encode::u8s(palette::SEQUENTIAL.iter().flatten().copied()),
@@ -249,9 +251,9 @@ fn projection(som: &Som, data: &Samples) -> Result<ProjectionData> {
     })
 }
 
-fn measures(page: &Explorer) -> Result<Vec<Measure>> {
+fn measures(page: &Explorer, matches: &BestMatches) -> Result<Vec<Measure>> {
     let (som, data) = (page.som, page.data);
-    let quality = som.quality(data)?;
+    let quality = som.quality_from(data, matches)?;
     let measure = |name, value: somkit::Result<f64>, note: String| match value {
         Ok(v) => Measure {
             name,
@@ -286,7 +288,7 @@ fn measures(page: &Explorer) -> Result<Vec<Measure>> {
         measure("neighbourhood preservation", preservation, note),
         measure(
             "combined error",
-            som.combined_error(data),
+            som.combined_error_from(data, matches),
             "Kaski–Lagus".into(),
         ),
     ])

@@ -18,6 +18,7 @@ use crate::bmu;
 use crate::data::Samples;
 use crate::error::Result;
 use crate::kernels;
+use crate::matches::BestMatches;
 use crate::neighbourhood::Neighbourhood;
 use crate::preservation::TopologyQuality;
 use crate::som::Som;
@@ -43,11 +44,18 @@ pub struct Quality {
 impl Som {
     /// Quantization error, topographic error and loss on `data`.
     pub fn quality(&self, data: &Samples) -> Result<Quality> {
-        self.check_dim(data)?;
-        let best = bmu::search(data, self.codebook_ref(), self.distance());
+        self.quality_from(data, &self.best_matches(data)?)
+    }
+
+    /// [`Som::quality`] from best matches already found on `data` (an error when they are
+    /// for other data or another map).
+    pub fn quality_from(&self, data: &Samples, matches: &BestMatches) -> Result<Quality> {
+        self.check_matches(data, matches)?;
+        let best = &matches.pairs;
         let grid = self.grid();
         let n = data.len() as f64;
-        let (qe_sum, te_count, loss_sq) = best
+        // Per sample in parallel, summed in sample order: the same sums at any thread count.
+        let per_sample: Vec<(f64, u64, f64)> = best
             .par_iter()
             .enumerate()
             .with_min_len(256)
@@ -59,7 +67,10 @@ impl Som {
                 let res = residual_sq(data, i, self.weights(b.first as usize));
                 (dist, te, res)
             })
-            .reduce(|| (0.0, 0, 0.0), |a, b| (a.0 + b.0, a.1 + b.1, a.2 + b.2));
+            .collect();
+        let (qe_sum, te_count, loss_sq) = per_sample
+            .iter()
+            .fold((0.0, 0, 0.0), |a, b| (a.0 + b.0, a.1 + b.1, a.2 + b.2));
         Ok(Quality {
             quantization_error: qe_sum / n,
             topographic_error: te_count as f64 / n,
@@ -127,7 +138,8 @@ impl Som {
             .collect();
         let grid = self.grid();
         let radius = neighbourhood.support_radius(sigma);
-        let total: f64 = won
+        // Per unit in parallel, summed in unit order: the same at any thread count.
+        let per_unit: Vec<f64> = won
             .par_iter()
             .enumerate()
             .map(|(row, &j)| {
@@ -142,7 +154,8 @@ impl Som {
                 });
                 acc
             })
-            .sum();
+            .collect();
+        let total: f64 = per_unit.iter().sum();
         Ok(total.max(0.0))
     }
 
@@ -197,6 +210,32 @@ mod tests {
         let w: Vec<f32> = (0..grid.len() * dim).map(|_| rng.random()).collect();
         let x: Vec<f32> = (0..97 * dim).map(|_| rng.random()).collect();
         (Som::new(grid, dim, w).unwrap(), x)
+    }
+
+    #[test]
+    fn measures_are_the_same_at_any_thread_count() {
+        let grid = Grid::rectangular(30, 30).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let w: Vec<f32> = (0..grid.len() * 20).map(|_| rng.random()).collect();
+        let x: Vec<f32> = (0..5_000 * 20).map(|_| rng.random()).collect();
+        let som = Som::new(grid, 20, w).unwrap();
+        let data = Samples::new(&x, 20).unwrap();
+        let h = Neighbourhood::new(Kernel::Gaussian);
+        let measure = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| {
+                    let q = som.quality(&data).unwrap();
+                    let d = som.distortion(&data, &h, 2.5).unwrap();
+                    (q.quantization_error.to_bits(), q.loss.to_bits(), d.to_bits())
+                })
+        };
+        let one = measure(1);
+        for threads in [2, 3, 7] {
+            assert_eq!(measure(threads), one, "{threads} threads");
+        }
     }
 
     #[test]

@@ -175,14 +175,7 @@ impl Som {
 
     /// Best-matching unit and distance of every sample.
     pub fn bmus(&self, data: &Samples) -> Result<Vec<Bmu>> {
-        self.check_dim(data)?;
-        Ok(bmu::search(data, self.codebook_ref(), self.distance)
-            .into_iter()
-            .map(|b| Bmu {
-                unit: b.first as usize,
-                distance: self.distance.distance_from_score(b.first_score),
-            })
-            .collect())
+        Ok(self.best_matches(data)?.bmus())
     }
 
     /// Best-matching unit of a single sample (NaN components count as missing).

@@ -19,9 +19,9 @@ use std::collections::{BTreeMap, BinaryHeap};
 
 use rayon::prelude::*;
 
-use crate::bmu;
 use crate::data::Samples;
 use crate::error::Result;
+use crate::matches::BestMatches;
 use crate::som::Som;
 
 impl Som {
@@ -38,10 +38,16 @@ impl Som {
     /// # Ok::<(), somkit::SomError>(())
     /// ```
     pub fn combined_error(&self, data: &Samples) -> Result<f64> {
-        self.check_dim(data)?;
-        let best = bmu::search(data, self.codebook_ref(), self.distance());
+        self.combined_error_from(data, &self.best_matches(data)?)
+    }
+
+    /// [`Som::combined_error`] from best matches already found on `data` (an error when
+    /// they are for other data or another map).
+    pub fn combined_error_from(&self, data: &Samples, matches: &BestMatches) -> Result<f64> {
+        self.check_matches(data, matches)?;
+        let best = &matches.pairs;
         let mut targets: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
-        for b in &best {
+        for b in best {
             targets.entry(b.first).or_default().push(b.second);
         }
         let edges = self.codebook_edges();

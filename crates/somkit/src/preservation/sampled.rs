@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::data::{MissingPolicy, Samples};
 use crate::error::{Result, SomError};
+use crate::matches::BestMatches;
 use crate::metrics::Quality;
 use crate::preservation::TopologyQuality;
 use crate::som::Som;
@@ -124,6 +125,17 @@ impl Som {
         data: &Samples,
         settings: &TopologySettings,
     ) -> Result<TopologyQuality> {
+        self.topology_quality_from(data, settings, &self.best_matches(data)?)
+    }
+
+    /// [`Som::topology_quality_with`], the combined error from best matches already found
+    /// on `data`.
+    pub fn topology_quality_from(
+        &self,
+        data: &Samples,
+        settings: &TopologySettings,
+        matches: &BestMatches,
+    ) -> Result<TopologyQuality> {
         let ranks = self.rank_measures(data, settings)?;
         Ok(TopologyQuality {
             topographic_product: self.topographic_product()?,
@@ -131,7 +143,7 @@ impl Som {
             neighbourhood_preservation: ranks.neighbourhood_preservation,
             neighbours: ranks.neighbours,
             samples: ranks.samples,
-            combined_error: self.combined_error(data)?,
+            combined_error: self.combined_error_from(data, matches)?,
         })
     }
 
@@ -154,10 +166,11 @@ impl Som {
         data: &Samples,
         settings: &TopologySettings,
     ) -> Result<Quality> {
-        let topology = self.topology_quality_with(data, settings)?;
+        let matches = self.best_matches(data)?;
+        let topology = self.topology_quality_from(data, settings, &matches)?;
         Ok(Quality {
             topology: Some(topology),
-            ..self.quality(data)?
+            ..self.quality_from(data, &matches)?
         })
     }
 }
