@@ -27,6 +27,8 @@
 //! The check is made once, where data enter ([`Samples::new`], [`Samples::with_missing`])
 //! and where a codebook is made ([`crate::Som::new`]); the kernels do not check again.
 
+use std::sync::OnceLock;
+
 use crate::error::{Result, SomError};
 
 /// The largest magnitude of a data value or codebook weight in dimension `dim`:
@@ -81,6 +83,41 @@ pub struct Samples<'a> {
     values: &'a [f32],
     dim: usize,
     missing_rows: Vec<usize>,
+    /// The values' signs, found at the first request (every online epoch asks).
+    signs: OnceLock<ValueSigns>,
+}
+
+/// What online training needs to know of the values' signs (see `train::clearance`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ValueSigns {
+    /// Every value is +0 or positive (no −0, no missing value).
+    pub non_negative: bool,
+    /// Some value is exactly 0 (read only when `non_negative`).
+    pub any_zero: bool,
+    /// The least positive value, +∞ when there is none (read only when `non_negative`).
+    pub least_positive: f32,
+}
+
+impl ValueSigns {
+    fn of(values: &[f32]) -> Self {
+        let mut signs = ValueSigns {
+            non_negative: true,
+            any_zero: false,
+            least_positive: f32::INFINITY,
+        };
+        for &v in values {
+            if !(v >= 0.0 && v.is_sign_positive()) {
+                signs.non_negative = false;
+                break;
+            }
+            if v == 0.0 {
+                signs.any_zero = true;
+            } else if v < signs.least_positive {
+                signs.least_positive = v;
+            }
+        }
+        signs
+    }
 }
 
 impl<'a> Samples<'a> {
@@ -111,6 +148,7 @@ impl<'a> Samples<'a> {
             values,
             dim,
             missing_rows: Vec::new(),
+            signs: OnceLock::new(),
         })
     }
 
@@ -149,6 +187,7 @@ impl<'a> Samples<'a> {
             values,
             dim,
             missing_rows,
+            signs: OnceLock::new(),
         })
     }
 
@@ -188,6 +227,11 @@ impl<'a> Samples<'a> {
     /// Indices of the rows that hold at least one missing value, in increasing order.
     pub fn missing_rows(&self) -> &[usize] {
         &self.missing_rows
+    }
+
+    /// The values' signs (computed once per `Samples`).
+    pub(crate) fn signs(&self) -> ValueSigns {
+        *self.signs.get_or_init(|| ValueSigns::of(self.values))
     }
 
     /// Whether any value is missing.
@@ -244,6 +288,21 @@ fn check_shape(values: &[f32], dim: usize) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn signs_by_hand() {
+        let signs = |v: &[f32]| Samples::new(v, 1).unwrap().signs();
+        let s = signs(&[0.5, 0.0, 0.25, 3.0]);
+        assert!(s.non_negative && s.any_zero);
+        assert_eq!(s.least_positive, 0.25);
+        let s = signs(&[0.5, 2.0]);
+        assert!(s.non_negative && !s.any_zero);
+        assert_eq!(s.least_positive, 0.5);
+        assert!(!signs(&[0.5, -0.0, 1.0]).non_negative);
+        assert!(!signs(&[0.0, -1.0]).non_negative);
+        let s = signs(&[0.0, 0.0]);
+        assert!(s.non_negative && s.any_zero && s.least_positive == f32::INFINITY);
+    }
 
     #[test]
     fn errors_name_the_place() {

@@ -167,17 +167,12 @@ pub enum SomError {
         /// The dimension of the map.
         dim: usize,
     },
-    /// Best matches were found for another data set or another map than the one given.
-    #[error("the best matches are for {matched_samples} samples on {matched_units} units, but the data has {samples} samples and the map {units} units")]
+    /// Best matches were found for other data, or on another map or codebook, than the
+    /// ones given.
+    #[error("the best matches are not this map's on this data: {reason}")]
     MatchesMismatch {
-        /// Samples the matches were found for.
-        matched_samples: usize,
-        /// Units of the map they were found on.
-        matched_units: usize,
-        /// Samples of the data given.
-        samples: usize,
-        /// Units of the map given.
-        units: usize,
+        /// What differs.
+        reason: String,
     },
     /// A map has no labelled unit, so it cannot classify.
     #[error("no unit of the map carries a label: train label votes before classifying")]

@@ -48,7 +48,7 @@ impl Som {
     }
 
     /// [`Som::quality`] from best matches already found on `data` (an error when they are
-    /// for other data or another map).
+    /// not this map's on it, see [`BestMatches`]).
     pub fn quality_from(&self, data: &Samples, matches: &BestMatches) -> Result<Quality> {
         self.check_matches(data, matches)?;
         let best = &matches.pairs;
@@ -99,13 +99,25 @@ impl Som {
         neighbourhood: &Neighbourhood,
         sigma: f64,
     ) -> Result<f64> {
-        self.check_dim(data)?;
+        self.distortion_from(data, &self.best_matches(data)?, neighbourhood, sigma)
+    }
+
+    /// [`Som::distortion`] from best matches already found on `data` (an error when they
+    /// are not this map's on it, see [`BestMatches`]).
+    pub fn distortion_from(
+        &self,
+        data: &Samples,
+        matches: &BestMatches,
+        neighbourhood: &Neighbourhood,
+        sigma: f64,
+    ) -> Result<f64> {
+        self.check_matches(data, matches)?;
         let dim = self.dim();
         let units = self.units();
-        let best = bmu::search(data, self.codebook_ref(), self.distance());
+        let best = &matches.pairs;
         if data.has_missing() {
             // Rows with missing values: sum over observed components directly.
-            return Ok(self.distortion_direct(data, &best, neighbourhood, sigma));
+            return Ok(self.distortion_direct(data, best, neighbourhood, sigma));
         }
         let mut sums = vec![0f64; units * dim];
         let mut sq = vec![0f64; units];
@@ -229,7 +241,11 @@ mod tests {
                 .install(|| {
                     let q = som.quality(&data).unwrap();
                     let d = som.distortion(&data, &h, 2.5).unwrap();
-                    (q.quantization_error.to_bits(), q.loss.to_bits(), d.to_bits())
+                    (
+                        q.quantization_error.to_bits(),
+                        q.loss.to_bits(),
+                        d.to_bits(),
+                    )
                 })
         };
         let one = measure(1);

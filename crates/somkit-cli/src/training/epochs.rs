@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
-use somkit::{Samples, Som, Trainer};
+use somkit::{BestMatches, Samples, Som, Trainer};
 
 use crate::interrupt::Signal;
 use crate::progress::{Bar, TrainProgress};
@@ -119,29 +119,41 @@ pub fn train_from(
         somkit::Mode::Online => trainer.config().learning_rate.start(),
         somkit::Mode::Batch => 0.0,
     };
+    let batch = trainer.config().mode == somkit::Mode::Batch;
     let mut history = start.history;
-    if history.is_empty() {
-        history.push(record(som, samples, 0, lr0, radius.start())?);
-    }
+    // A measurement's search is the next batch epoch's: it is handed on, not redone.
+    let mut known = None;
     let mut seconds = start.train_seconds;
+    if history.is_empty() {
+        let (first, searched) = record(som, samples, 0, lr0, radius.start())?;
+        history.push(first);
+        if batch {
+            // The search is the first epoch's: its time is training time.
+            seconds += searched.seconds;
+            known = Some(searched.matches);
+        }
+    }
     for epoch in start.epoch..epochs {
         let clock = Instant::now();
         let report = {
             let mut observer = TrainProgress::new(bar, per_epoch * epoch as u64);
-            trainer
-                .train_epochs(som, samples, epoch..epoch + 1, &mut observer)
-                .context("training failed")?
+            let range = epoch..epoch + 1;
+            match known.take() {
+                Some(m) => trainer.train_epochs_matched(som, samples, range, &mut observer, m),
+                None => trainer.train_epochs(som, samples, range, &mut observer),
+            }
+            .context("training failed")?
         };
         seconds += clock.elapsed().as_secs_f64();
         let last = report.history.last().expect("one epoch was trained");
         if measure == Measure::EveryEpoch || epoch + 1 == epochs {
-            history.push(record(
-                som,
-                samples,
-                epoch + 1,
-                last.learning_rate,
-                last.sigma,
-            )?);
+            let (entry, searched) =
+                record(som, samples, epoch + 1, last.learning_rate, last.sigma)?;
+            history.push(entry);
+            if batch && epoch + 1 < epochs {
+                seconds += searched.seconds;
+                known = Some(searched.matches);
+            }
         }
         let stopping = report.stopped && epoch + 1 < epochs;
         after_epoch(&EpochState {
@@ -170,14 +182,35 @@ pub fn train_from(
     ))
 }
 
-fn record(som: &Som, samples: &Samples, epoch: usize, lr: f64, sigma: f64) -> Result<EpochRecord> {
-    let q = som.quality(samples).context("cannot measure the map")?;
-    Ok(EpochRecord {
+/// The best matches a record was measured from, and the seconds their search took.
+struct Searched {
+    matches: BestMatches,
+    seconds: f64,
+}
+
+/// The map's record after `epoch`, and the search it was measured from.
+fn record(
+    som: &Som,
+    samples: &Samples,
+    epoch: usize,
+    lr: f64,
+    sigma: f64,
+) -> Result<(EpochRecord, Searched)> {
+    let clock = Instant::now();
+    let matches = som
+        .best_matches(samples)
+        .context("cannot measure the map")?;
+    let seconds = clock.elapsed().as_secs_f64();
+    let q = som
+        .quality_from(samples, &matches)
+        .context("cannot measure the map")?;
+    let entry = EpochRecord {
         epoch,
         learning_rate: lr,
         sigma,
         quantization_error: q.quantization_error,
         topographic_error: q.topographic_error,
         loss: q.loss,
-    })
+    };
+    Ok((entry, Searched { matches, seconds }))
 }

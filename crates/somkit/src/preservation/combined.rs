@@ -42,7 +42,7 @@ impl Som {
     }
 
     /// [`Som::combined_error`] from best matches already found on `data` (an error when
-    /// they are for other data or another map).
+    /// they are not this map's on it, see [`BestMatches`]).
     pub fn combined_error_from(&self, data: &Samples, matches: &BestMatches) -> Result<f64> {
         self.check_matches(data, matches)?;
         let best = &matches.pairs;

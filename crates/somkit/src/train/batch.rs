@@ -25,10 +25,11 @@
 
 use rayon::prelude::*;
 
-use super::sums::{batch_sums, BatchSums};
+use super::sums::{batch_sums, batch_sums_from, BatchSums};
 use crate::data::Samples;
 use crate::grid::{Grid, Topology};
 use crate::kernels;
+use crate::matches::BestMatches;
 use crate::matmul;
 use crate::neighbourhood::{gaussian, Kernel, Neighbourhood, WeightTable};
 use crate::som::Som;
@@ -84,10 +85,20 @@ fn normal_f32(v: f64) -> f32 {
     }
 }
 
-/// Runs one batch epoch at radius `sigma`.
-pub(super) fn epoch(som: &mut Som, data: &Samples, neighbourhood: &Neighbourhood, sigma: f64) {
-    let sums = batch_sums(som, data).compact();
-    apply(som, &sums, neighbourhood, sigma);
+/// Runs one batch epoch at radius `sigma`, from the best matches of `data` on `som` when
+/// they are already known (checked by the caller), else searching for them.
+pub(super) fn epoch(
+    som: &mut Som,
+    data: &Samples,
+    neighbourhood: &Neighbourhood,
+    sigma: f64,
+    known: Option<&BestMatches>,
+) {
+    let sums = match known {
+        Some(matches) => batch_sums_from(som, data, &matches.pairs),
+        None => batch_sums(som, data),
+    };
+    apply(som, &sums.compact(), neighbourhood, sigma);
 }
 
 /// Replaces the codebook by the neighbourhood-weighted means of `sums` at radius `sigma`.

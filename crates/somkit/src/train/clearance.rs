@@ -58,22 +58,13 @@ impl Clearance {
         let non_negative = |v: &f32| *v >= 0.0 && v.is_sign_positive();
         let steps_non_negative =
             matches!(kernel, Kernel::Gaussian | Kernel::Bubble | Kernel::Triangle);
-        let mut zeros = steps_non_negative
+        let signs = data.signs();
+        let zeros = steps_non_negative
             && data.missing_rows().is_empty()
             && codebook.iter().all(non_negative)
-            && data.values().iter().all(non_negative);
-        let mut least = f32::INFINITY;
-        if zeros {
-            let mut any_zero = false;
-            for &v in data.values() {
-                if v == 0.0 {
-                    any_zero = true;
-                } else if v < least {
-                    least = v;
-                }
-            }
-            zeros = any_zero;
-        }
+            && signs.non_negative
+            && signs.any_zero;
+        let least = signs.least_positive;
         Clearance {
             units: vec![0.0; som.units()],
             rule: Rule {

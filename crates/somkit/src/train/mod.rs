@@ -40,6 +40,7 @@ use serde::{Deserialize, Serialize};
 use crate::data::Samples;
 use crate::error::{Result, SomError};
 use crate::grid::Grid;
+use crate::matches::BestMatches;
 use crate::metrics::Quality;
 use crate::neighbourhood::Neighbourhood;
 use crate::schedule::Schedule;
@@ -301,6 +302,55 @@ impl Trainer {
         range: Range<usize>,
         observer: &mut dyn Observer,
     ) -> Result<TrainReport> {
+        self.run_epochs(som, data, range, observer, None)
+    }
+
+    /// [`Trainer::train_epochs`] when the best matches of `data` on `som` as it is now are
+    /// already known, for example from a measurement after the previous epoch: a batch
+    /// epoch starts from them instead of searching again (online epochs do not need them).
+    /// The map is the same as from [`Trainer::train_epochs`]; matches that are not `som`'s
+    /// on `data` are refused.
+    ///
+    /// ```
+    /// use somkit::{Grid, Init, Samples, Schedule, Som, TrainConfig};
+    /// let x: Vec<f32> = (0..40).map(|i| (i % 9) as f32).collect();
+    /// let data = Samples::new(&x, 2)?;
+    /// let grid = Grid::rectangular(2, 3)?;
+    /// let trainer = TrainConfig::batch(3).radius(Schedule::linear(1.5, 0.5)).check(&grid)?;
+    /// let mut som = Som::initialised(grid, &data, &Init::Pca, 1)?;
+    /// let mut plain = som.clone();
+    /// for epoch in 0..3 {
+    ///     // Measure the map, then train the next epoch from the same search.
+    ///     let matches = som.best_matches(&data)?;
+    ///     let _quality = som.quality_from(&data, &matches)?;
+    ///     trainer.train_epochs_matched(&mut som, &data, epoch..epoch + 1, &mut (), matches)?;
+    /// }
+    /// trainer.train(&mut plain, &data, &mut ())?;
+    /// assert_eq!(som.codebook(), plain.codebook());
+    /// # Ok::<(), somkit::SomError>(())
+    /// ```
+    pub fn train_epochs_matched(
+        &self,
+        som: &mut Som,
+        data: &Samples,
+        range: Range<usize>,
+        observer: &mut dyn Observer,
+        matches: BestMatches,
+    ) -> Result<TrainReport> {
+        som.check_matches(data, &matches)?;
+        self.run_epochs(som, data, range, observer, Some(matches))
+    }
+
+    /// Trains epochs `range`; `known` holds the checked best matches of the current map, if
+    /// any. A batch epoch uses them, and the search of a recorded quality feeds the next.
+    fn run_epochs(
+        &self,
+        som: &mut Som,
+        data: &Samples,
+        range: Range<usize>,
+        observer: &mut dyn Observer,
+        mut known: Option<BestMatches>,
+    ) -> Result<TrainReport> {
         som.check_dim(data)?;
         if *som.grid() != self.grid {
             return Err(SomError::param(
@@ -335,29 +385,36 @@ impl Trainer {
                 }),
                 Mode::Batch => {
                     let sigma = self.sigma(epoch, data.len());
-                    batch::epoch(som, data, &self.config.neighbourhood, sigma);
+                    let nbh = &self.config.neighbourhood;
+                    batch::epoch(som, data, nbh, sigma, known.take().as_ref());
                     observer.on_progress(done_before + per_epoch, total);
                     (0.0, sigma)
                 }
             };
             som.check_finite(epoch + 1)?;
             let rec = self.config.record;
+            let matches = if rec.quality || rec.distortion {
+                Some(som.best_matches(data)?)
+            } else {
+                None
+            };
             let entry = EpochReport {
                 epoch: epoch + 1,
                 epochs: self.config.epochs,
                 learning_rate: lr,
                 sigma,
-                quality: if rec.quality {
-                    Some(som.quality(data)?)
-                } else {
-                    None
+                quality: match (&matches, rec.quality) {
+                    (Some(m), true) => Some(som.quality_from(data, m)?),
+                    _ => None,
                 },
-                distortion: if rec.distortion {
-                    Some(som.distortion(data, &self.config.neighbourhood, sigma)?)
-                } else {
-                    None
+                distortion: match (&matches, rec.distortion) {
+                    (Some(m), true) => {
+                        Some(som.distortion_from(data, m, &self.config.neighbourhood, sigma)?)
+                    }
+                    _ => None,
                 },
             };
+            known = matches;
             report.epochs_run += 1;
             report.history.push(entry);
             if observer.on_epoch(&entry).is_break() {

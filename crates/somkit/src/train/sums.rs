@@ -139,12 +139,17 @@ impl Som {
 }
 
 pub(crate) fn batch_sums(som: &Som, data: &Samples) -> BatchSums {
+    let best = bmu::search(data, som.codebook_ref(), som.distance());
+    batch_sums_from(som, data, &best)
+}
+
+/// [`batch_sums`] from the best matches `best` of `data` on `som`.
+pub(crate) fn batch_sums_from(som: &Som, data: &Samples, best: &[bmu::BestTwo]) -> BatchSums {
     let dim = som.dim();
     let units = som.units();
-    let best = bmu::search(data, som.codebook_ref(), som.distance());
     // Counting sort of the samples by winner keeps the summation order fixed.
     let mut starts = vec![0usize; units + 1];
-    for b in &best {
+    for b in best {
         starts[b.first as usize + 1] += 1;
     }
     for k in 0..units {

@@ -602,3 +602,55 @@ fn divergence_is_an_error_not_a_silent_nan() {
     let err = trainer.train(&mut som, &data, &mut ()).unwrap_err();
     assert!(matches!(err, SomError::Diverged { .. }), "{err}");
 }
+
+#[test]
+fn batch_epochs_from_known_matches_give_the_same_map() {
+    let x = random_values(300 * 20, 41);
+    let data = Samples::new(&x, 20).unwrap();
+    let grid = Grid::rectangular(5, 6).unwrap();
+    let config = TrainConfig::batch(4).radius(Schedule::linear(2.5, 0.5));
+    let plain = config.clone().check(&grid).unwrap();
+    let recorded = config
+        .record(Record {
+            quality: true,
+            distortion: true,
+        })
+        .check(&grid)
+        .unwrap();
+    let start = Som::initialised(grid, &data, &Init::Samples, 3).unwrap();
+    let mut a = start.clone();
+    plain.train(&mut a, &data, &mut ()).unwrap();
+    // Recorded quality feeds the next epoch's search: same map, same measures as searching
+    // again.
+    let mut b = start.clone();
+    let report = recorded.train(&mut b, &data, &mut ()).unwrap();
+    assert_eq!(a.codebook(), b.codebook());
+    let mut c = start.clone();
+    for (epoch, entry) in report.history.iter().enumerate() {
+        plain
+            .train_epochs(&mut c, &data, epoch..epoch + 1, &mut ())
+            .unwrap();
+        assert_eq!(entry.quality, Some(c.quality(&data).unwrap()));
+        let d = c
+            .distortion(&data, &Neighbourhood::default(), entry.sigma)
+            .unwrap();
+        assert_eq!(entry.distortion, Some(d));
+    }
+    // Matches passed in, epoch by epoch.
+    let mut d = start.clone();
+    for epoch in 0..4 {
+        let m = d.best_matches(&data).unwrap();
+        plain
+            .train_epochs_matched(&mut d, &data, epoch..epoch + 1, &mut (), m)
+            .unwrap();
+    }
+    assert_eq!(a.codebook(), d.codebook());
+    // Stale matches (of the map before its last epoch) are refused.
+    let mut e = start.clone();
+    let stale = e.best_matches(&data).unwrap();
+    plain.train_epochs(&mut e, &data, 0..1, &mut ()).unwrap();
+    let err = plain
+        .train_epochs_matched(&mut e, &data, 1..2, &mut (), stale)
+        .unwrap_err();
+    assert!(matches!(err, SomError::MatchesMismatch { .. }), "{err:?}");
+}
