@@ -347,6 +347,7 @@ mod x86 {
             /// AVX2 + FMA version: the last partial vector is a masked load (its other
             /// lanes add 0·0), and the halving tree runs in registers.
             #[target_feature(enable = "avx2,fma")]
+            #[inline]
             pub(super) unsafe fn $name256(a: &[f32], b: &[f32]) -> f32 {
                 let split = a.len() / LANES * LANES;
                 let (pa, pb) = (a.as_ptr(), b.as_ptr());
@@ -443,6 +444,7 @@ mod x86 {
     /// [`sqdist256`] of `a` and `b`, and the least value of `b` (NaN aside), or with
     /// `ZEROS` (for non-negative `b`) its least non-zero value (+∞ when all are 0).
     #[target_feature(enable = "avx2,fma")]
+    #[inline]
     pub(super) unsafe fn sqdist_least256<const ZEROS: bool>(a: &[f32], b: &[f32]) -> (f32, f32) {
         let split = a.len() / LANES * LANES;
         let (pa, pb) = (a.as_ptr(), b.as_ptr());
@@ -755,6 +757,89 @@ pub(crate) fn pull_then_distance_tracked(
         // The other versions always flush (and track nothing).
         _ => (pull_then_distance(w, x, s, y), 0.0),
     }
+}
+
+/// The fused online pass over consecutive units `units` (rows of `x.len()`), each as
+/// [`pull_then_distance_tracked`] or [`squared_distance`] would do it: unit k with a step
+/// `steps[k]` ≠ 0 is pulled towards `x`, skipping the flush when `clear(steps[k], least[k])`,
+/// its least new weight stored in `least[k]` (with `zeros`: the least non-zero one), and
+/// scored against `y`; a unit with step 0 is only scored. Returns the first unit with the
+/// lowest score, and that score. On AVX2 the loop over units is compiled with the kernels
+/// inlined into it, which matters on small maps of small dimension, where the calls
+/// per unit cost as much as the arithmetic.
+pub(crate) fn pull_and_search(
+    units: &mut [f32],
+    (x, steps): (&[f32], &[f32]),
+    y: &[f32],
+    least: &mut [f32],
+    (zeros, clear): (bool, &dyn Fn(f32, f32) -> bool),
+) -> (usize, f32) {
+    let dim = x.len();
+    assert!(dim > 0 && y.len() == dim && units.len() == steps.len() * dim);
+    assert!(least.len() == steps.len());
+    match isa() {
+        // SAFETY: the features were detected at run time.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { pull_and_search256(units, (x, steps), y, least, (zeros, clear)) },
+        _ => {
+            let mut best = (0, f32::INFINITY);
+            for (k, (w, m)) in units.chunks_exact_mut(dim).zip(least).enumerate() {
+                let s = steps[k];
+                let score = if s != 0.0 {
+                    let (score, now) =
+                        pull_then_distance_tracked(w, (x, s), y, clear(s, *m), zeros);
+                    *m = now;
+                    score
+                } else {
+                    squared_distance(y, w)
+                };
+                if score < best.1 {
+                    best = (k, score);
+                }
+            }
+            best
+        }
+    }
+}
+
+/// AVX2 version of [`pull_and_search`].
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn pull_and_search256(
+    units: &mut [f32],
+    (x, steps): (&[f32], &[f32]),
+    y: &[f32],
+    least: &mut [f32],
+    (zeros, clear): (bool, &dyn Fn(f32, f32) -> bool),
+) -> (usize, f32) {
+    let dim = x.len();
+    let mut best = (0, f32::INFINITY);
+    for (k, (w, m)) in units.chunks_exact_mut(dim).zip(least).enumerate() {
+        let s = steps[k];
+        // SAFETY: the caller checked the features; every slice has length `dim`.
+        let score = unsafe {
+            if s != 0.0 {
+                if clear(s, *m) {
+                    generic::pull_unflushed(w, x, s);
+                } else {
+                    generic::pull_towards(w, x, s);
+                }
+                let (score, now) = if zeros {
+                    x86::sqdist_least256::<true>(y, w)
+                } else {
+                    x86::sqdist_least256::<false>(y, w)
+                };
+                *m = now;
+                score
+            } else {
+                x86::sqdist256(y, w)
+            }
+        };
+        if score < best.1 {
+            best = (k, score);
+        }
+    }
+    best
 }
 
 /// The row of `rows` (row-major, `x.len()` columns) nearest to `x` in squared euclidean

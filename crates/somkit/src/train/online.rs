@@ -205,24 +205,12 @@ fn pull(w: &mut [f32], u: &Update, s: f32) {
 /// Euclidean, no missing values: each unit pulled and scored against `y` in one pass.
 fn fused_pass(som: &mut Som, u: &Update, y: &[f32], rule: Rule, least: &mut [f32]) -> usize {
     let steps = &u.steps.steps;
+    let clear = |s: f32, m: f32| rule.allows(s, m);
     in_chunks(som, least, &|first, chunk, least, dim| {
-        let mut best = (first, f32::INFINITY);
-        for (k, (w, m)) in chunk.chunks_exact_mut(dim).zip(least).enumerate() {
-            let s = steps[first + k];
-            let score = if s != 0.0 {
-                let skip = rule.allows(s, *m);
-                let (score, now) =
-                    kernels::pull_then_distance_tracked(w, (u.x, s), y, skip, rule.zeros);
-                *m = now;
-                score
-            } else {
-                kernels::squared_distance(y, w)
-            };
-            if score < best.1 {
-                best = (first + k, score);
-            }
-        }
-        best
+        let steps = &steps[first..first + chunk.len() / dim];
+        let (k, score) =
+            kernels::pull_and_search(chunk, (u.x, steps), y, least, (rule.zeros, &clear));
+        (first + k, score)
     })
 }
 
