@@ -85,20 +85,53 @@ impl Ball {
     }
 }
 
+/// A distance known by its components and their squared sum, with `hypot` computed only
+/// when a comparison needs it.
+#[derive(Debug, Clone, Copy)]
+struct Gap {
+    dx: f64,
+    dy: f64,
+    squared: f64,
+}
+
+impl Gap {
+    /// From `b` to `a`, as `a.distance(b)` takes it.
+    fn new(a: P2, b: P2) -> Self {
+        let (dx, dy) = (a.x - b.x, a.y - b.y);
+        Gap {
+            dx,
+            dy,
+            squared: dx * dx + dy * dy,
+        }
+    }
+
+    /// `a.distance(b)`.
+    fn exact(self) -> f64 {
+        self.dx.hypot(self.dy)
+    }
+
+    /// Whether the distance surely exceeds `r` (its square is beyond a relative
+    /// [`MARGIN`] of r²), whatever the rounding of `hypot`.
+    fn surely_beyond(self, r: f64) -> bool {
+        let r2 = r * r;
+        r2 > SQUARE_RANGE.0 && r2 < SQUARE_RANGE.1 && self.squared > r2 * (1.0 + MARGIN)
+    }
+
+    /// Whether the distance is surely below `r`.
+    fn surely_below(self, r: f64) -> bool {
+        let r2 = r * r;
+        r2 > SQUARE_RANGE.0 && r2 < SQUARE_RANGE.1 && self.squared < r2 * (1.0 - MARGIN)
+    }
+}
+
 /// `a.distance(b) <= r`, with `hypot` only when the squared distance lies within a
 /// relative [`MARGIN`] of r².
 pub(super) fn within(a: P2, b: P2, r: f64) -> bool {
-    let (dx, dy) = (a.x - b.x, a.y - b.y);
-    let (d2, r2) = (dx * dx + dy * dy, r * r);
-    if r2 > SQUARE_RANGE.0 && r2 < SQUARE_RANGE.1 {
-        if d2 > r2 * (1.0 + MARGIN) {
-            return false;
-        }
-        if d2 < r2 * (1.0 - MARGIN) {
-            return true;
-        }
+    let gap = Gap::new(a, b);
+    if gap.surely_beyond(r) {
+        return false;
     }
-    dx.hypot(dy) <= r
+    gap.surely_below(r) || gap.exact() <= r
 }
 
 /// False only when a defender at `at` surely cannot cover the distance to `b`, less
@@ -151,14 +184,22 @@ pub(super) fn turn_towards(heading: &mut f64, want: f64, max: f64) {
 
 /// One step of a differential-drive defender towards `aim`: it turns by at most
 /// `turn_step` and moves forward at top speed times the cosine of its heading error.
+///
+/// The distance to the aim takes a `hypot` only when it is close to 1e-9 (the defender is
+/// there) or to the step's length (the step ends on the aim).
 pub(super) fn drive(p: &SimParams, pos: &mut P2, heading: &mut f64, aim: P2, turn_step: f64) {
-    let distance = pos.distance(aim);
-    if distance < 1e-9 {
+    let gap = Gap::new(*pos, aim);
+    if !gap.surely_beyond(1e-9) && gap.exact() < 1e-9 {
         return;
     }
     let want = pos.bearing(aim);
     turn_towards(heading, want, turn_step);
     let speed = p.defender_speed * wrap(want - *heading).cos().max(0.0);
-    let len = (speed * p.dt).min(distance);
+    let step = speed * p.dt;
+    let len = if gap.surely_beyond(step) {
+        step
+    } else {
+        step.min(gap.exact())
+    };
     *pos = pos.step(*heading, len);
 }
