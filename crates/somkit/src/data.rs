@@ -85,6 +85,8 @@ pub struct Samples<'a> {
     missing_rows: Vec<usize>,
     /// The values' signs, found at the first request (every online epoch asks).
     signs: OnceLock<ValueSigns>,
+    /// The values' fingerprint, found at the first request (see [`crate::BestMatches`]).
+    fingerprint: OnceLock<u64>,
 }
 
 /// What online training needs to know of the values' signs (see `train::clearance`).
@@ -149,6 +151,7 @@ impl<'a> Samples<'a> {
             dim,
             missing_rows: Vec::new(),
             signs: OnceLock::new(),
+            fingerprint: OnceLock::new(),
         })
     }
 
@@ -188,6 +191,7 @@ impl<'a> Samples<'a> {
             dim,
             missing_rows,
             signs: OnceLock::new(),
+            fingerprint: OnceLock::new(),
         })
     }
 
@@ -232,6 +236,13 @@ impl<'a> Samples<'a> {
     /// The values' signs (computed once per `Samples`).
     pub(crate) fn signs(&self) -> ValueSigns {
         *self.signs.get_or_init(|| ValueSigns::of(self.values))
+    }
+
+    /// The fingerprint of the values (computed once per `Samples`).
+    pub(crate) fn fingerprint(&self) -> u64 {
+        *self
+            .fingerprint
+            .get_or_init(|| crate::matches::fingerprint(self.values))
     }
 
     /// Whether any value is missing.

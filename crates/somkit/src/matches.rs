@@ -74,7 +74,7 @@ impl Som {
             pairs: search(data, self.codebook_ref(), self.distance()),
             units: self.units(),
             metric: self.distance(),
-            data: fingerprint(data.values()),
+            data: data.fingerprint(),
             codebook: fingerprint(self.codebook()),
         })
     }
@@ -93,7 +93,7 @@ impl Som {
             )
         } else if matches.metric != self.distance() {
             "found with another distance".to_string()
-        } else if matches.data != fingerprint(data.values()) {
+        } else if matches.data != data.fingerprint() {
             "found for other values".to_string()
         } else if matches.codebook != fingerprint(self.codebook()) {
             "the codebook changed since they were found".to_string()
@@ -106,8 +106,9 @@ impl Som {
 
 /// A 64-bit fingerprint of `values`' bits (four independent multiply–rotate lanes, then
 /// mixed): equal values give equal fingerprints; a change is missed with odds of about
-/// 2⁻⁶⁴. It reads the values once, far less work than the search it guards.
-fn fingerprint(values: &[f32]) -> u64 {
+/// 2⁻⁶⁴. It reads the values once, far less work than the search it guards (and a data
+/// set's is kept with its [`Samples`]).
+pub(crate) fn fingerprint(values: &[f32]) -> u64 {
     const K: u64 = 0x9E37_79B9_7F4A_7C15;
     let mut lanes = [1u64, 2, 3, 4];
     let mut chunks = values.chunks_exact(8);
