@@ -214,7 +214,17 @@ mod generic {
         // Non-negative floats order like their bit patterns, and an integer minimum
         // vectorises.
         let min = scores.iter().map(|s| s.to_bits()).min().unwrap_or(u32::MAX);
-        let at = scores.iter().position(|s| s.to_bits() == min).unwrap_or(0);
+        // The first block of 16 that holds it (a test per block, not per score), then the
+        // position inside that block.
+        const SEEK: usize = 16;
+        let block = scores
+            .chunks(SEEK)
+            .position(|c| c.iter().fold(false, |hit, s| hit | (s.to_bits() == min)))
+            .unwrap_or(0);
+        let at = scores[block * SEEK..]
+            .iter()
+            .position(|s| s.to_bits() == min)
+            .map_or(0, |i| block * SEEK + i);
         (at, f32::from_bits(min))
     }
 }
@@ -295,6 +305,9 @@ macro_rules! by_isa {
         }
     };
 }
+
+mod lanes;
+pub(crate) use lanes::UnitLanes;
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
@@ -517,6 +530,63 @@ mod x86 {
         };
         // SAFETY: the features are enabled on this function.
         (unsafe { combine256(acc_v) }, least)
+    }
+
+    /// For `V` = ⌈dim / 8⌉ ≤ 8 vectors (`FULL`: dim = 8V): unit `w` pulled towards `x` by
+    /// `s` (with `PULL`; without it left as it is) and flushed, as [`super::pulled`] does
+    /// it, then its squared distance to `y`, as [`sqdist256`] sums it — in registers, the
+    /// unit loaded and stored once.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn pull_sqdist_short256<
+        const V: usize,
+        const FULL: bool,
+        const PULL: bool,
+    >(
+        w: &mut [f32],
+        x: &[f32],
+        s: f32,
+        y: &[f32],
+    ) -> f32 {
+        let n = w.len();
+        debug_assert!(n <= 8 * V && n > 8 * (V - 1) && x.len() == n && y.len() == n);
+        debug_assert!(FULL == (n == 8 * V));
+        let (pw, px, py) = (w.as_mut_ptr(), x.as_ptr(), y.as_ptr());
+        let mask = tail_mask256(n % 8);
+        let (sv, floor) = (_mm256_set1_ps(s), _mm256_set1_ps(WEIGHT_FLOOR));
+        let sign = _mm256_set1_ps(-0.0);
+        let mut acc = [_mm256_setzero_ps(); 8];
+        for (q, acc) in acc.iter_mut().enumerate().take(V) {
+            let at = 8 * q;
+            let masked = !FULL && q + 1 == V;
+            // SAFETY: a whole vector q < n / 8 lies inside the slices; the last, partial
+            // one is loaded and stored through the mask of its n % 8 elements.
+            unsafe {
+                let load = |p: *const f32| {
+                    if masked {
+                        _mm256_maskload_ps(p, mask)
+                    } else {
+                        _mm256_loadu_ps(p)
+                    }
+                };
+                let (mut wv, yv) = (load(pw.add(at)), load(py.add(at)));
+                if PULL {
+                    let xv = load(px.add(at));
+                    let p = _mm256_add_ps(wv, _mm256_mul_ps(sv, _mm256_sub_ps(xv, wv)));
+                    let tiny = _mm256_cmp_ps::<_CMP_LT_OQ>(_mm256_andnot_ps(sign, p), floor);
+                    wv = _mm256_andnot_ps(tiny, p);
+                    if masked {
+                        _mm256_maskstore_ps(pw.add(at), mask, wv);
+                    } else {
+                        _mm256_storeu_ps(pw.add(at), wv);
+                    }
+                }
+                let d = _mm256_sub_ps(yv, wv);
+                *acc = _mm256_fmadd_ps(d, d, *acc);
+            }
+        }
+        // SAFETY: the features are enabled on this function.
+        unsafe { combine256(acc) }
     }
 
     /// The update of the vector's last components (fewer than one vector) and their lanes
@@ -813,6 +883,21 @@ unsafe fn pull_and_search256(
     (zeros, clear): (bool, &dyn Fn(f32, f32) -> bool),
 ) -> (usize, f32) {
     let dim = x.len();
+    if dim <= LANES {
+        // SAFETY: the caller checked the features.
+        return unsafe {
+            macro_rules! short {
+                ($($v:literal)*) => {
+                    match (dim.div_ceil(8), dim % 8 == 0) {
+                        $(($v, true) => pull_and_search_short256::<$v, true>(units, (x, steps), y, least),
+                          ($v, false) => pull_and_search_short256::<$v, false>(units, (x, steps), y, least),)*
+                        _ => unreachable!("dimension {dim} is not short"),
+                    }
+                };
+            }
+            short!(1 2 3 4 5 6 7 8)
+        };
+    }
     let mut best = (0, f32::INFINITY);
     for (k, (w, m)) in units.chunks_exact_mut(dim).zip(least).enumerate() {
         let s = steps[k];
@@ -833,6 +918,35 @@ unsafe fn pull_and_search256(
                 score
             } else {
                 x86::sqdist256(y, w)
+            }
+        };
+        if score < best.1 {
+            best = (k, score);
+        }
+    }
+    best
+}
+
+/// [`pull_and_search256`] for dimensions up to 64 (`V` = ⌈dim / 8⌉ vectors): every unit
+/// in registers, always flushed, so no least weight is tracked (each is set to 0, which
+/// allows no pull without the flush).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn pull_and_search_short256<const V: usize, const FULL: bool>(
+    units: &mut [f32],
+    (x, steps): (&[f32], &[f32]),
+    y: &[f32],
+    least: &mut [f32],
+) -> (usize, f32) {
+    least.fill(0.0);
+    let mut best = (0, f32::INFINITY);
+    for (k, (w, &s)) in units.chunks_exact_mut(x.len()).zip(steps).enumerate() {
+        // SAFETY: the caller checked the features; every slice has length `dim` ≤ 8V.
+        let score = unsafe {
+            if s != 0.0 {
+                x86::pull_sqdist_short256::<V, FULL, true>(w, x, s, y)
+            } else {
+                x86::pull_sqdist_short256::<V, FULL, false>(w, x, s, y)
             }
         };
         if score < best.1 {
@@ -881,12 +995,17 @@ fn nearest_row_tiny(x: &[f32], rows: &[f32], first_index: usize) -> (usize, f32)
     for (b, block) in rows.chunks(BLOCK_UNITS * dim).enumerate() {
         let out = &mut scores[..block.len() / dim];
         distances(x, block, out);
-        let (at, score) = by_isa!(first_minimum(out));
+        let (at, score) = first_minimum(out);
         if score < best.1 {
             best = (first_index + b * BLOCK_UNITS + at, score);
         }
     }
     best
+}
+
+/// The first index of the smallest of `scores` (all non-negative), and that score.
+fn first_minimum(scores: &[f32]) -> (usize, f32) {
+    by_isa!(first_minimum(scores))
 }
 
 /// Squared distances from `x` (dimension ≤ [`SMALL_DIM`]) to every row.
@@ -972,6 +1091,53 @@ mod tests {
                     pull_towards(&mut w, b, 0.3);
                     assert_eq!(w, want_w);
                 });
+            }
+        }
+    }
+
+    /// The fused pass over units (every path: short dimensions in registers, the longer
+    /// ones tracked) against one pull and one distance per unit, bit for bit.
+    #[test]
+    fn pull_and_search_equals_a_pull_then_a_distance_per_unit() {
+        let mut state = 11u64;
+        for dim in (1usize..=72).chain([784]) {
+            let units = 23;
+            let w0: Vec<f32> = (0..units * dim)
+                .map(|i| match xorshift(&mut state) % 9 {
+                    0 => 0.0,
+                    1 => -0.0,
+                    2 => WEIGHT_FLOOR * 1.5,
+                    _ => (i as f32 * 0.37).sin(),
+                })
+                .collect();
+            let x: Vec<f32> = wave(dim, 0.9).iter().map(|v| v * 1e-19).collect();
+            let y = wave(dim, 1.3);
+            let steps: Vec<f32> = (0..units).map(|k| [0.0, 0.5, 1e-3, 0.99][k % 4]).collect();
+            let mut want = w0.clone();
+            let mut want_best = (0, f32::INFINITY);
+            for (k, w) in want.chunks_exact_mut(dim).enumerate() {
+                let score = if steps[k] != 0.0 {
+                    pull_then_distance_scalar(w, &x, steps[k], &y)
+                } else {
+                    reduce_scalar(&y, w, fma_square_diff)
+                };
+                if score < want_best.1 {
+                    want_best = (k, score);
+                }
+            }
+            let bits = |v: &[f32]| v.iter().map(|f| f.to_bits()).collect::<Vec<_>>();
+            for isa in available_isas() {
+                let mut w = w0.clone();
+                let mut least = vec![0f32; units];
+                let never = |_: f32, _: f32| false;
+                let got = with_isa(isa, || {
+                    pull_and_search(&mut w, (&x, &steps), &y, &mut least, (false, &never))
+                });
+                assert_eq!(bits(&w), bits(&want), "dim {dim} {isa:?}");
+                assert_eq!(
+                    (got.0, got.1.to_bits()),
+                    (want_best.0, want_best.1.to_bits())
+                );
             }
         }
     }

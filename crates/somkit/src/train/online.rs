@@ -18,6 +18,11 @@
 //! * in between — each pulled unit, then the search.
 //!
 //! Other distances and missing values take the general path: pull, then search.
+//!
+//! Up to [`kernels::SMALL_DIM`] on maps below [`LANES_MAX_WORK`], when no sample has a
+//! missing value and the distance is euclidean, the whole run works on a units-as-lanes
+//! copy of the codebook ([`kernels::UnitLanes`]), written back at the end: the same
+//! operations on every unit, so the same bits, with every loop across units contiguous.
 
 use rand::seq::SliceRandom;
 use rayon::prelude::*;
@@ -36,6 +41,9 @@ use crate::som::Som;
 const PARALLEL_UPDATE_WORK: usize = 1 << 18;
 /// From this dimension up, each unit's update and score share one pass.
 const FUSED_MIN_DIM: usize = 32;
+/// Units × dimension below which small dimensions train on a units-as-lanes copy (above it
+/// the search runs in parallel on the codebook).
+const LANES_MAX_WORK: usize = 1 << 20;
 /// Progress is reported every this many samples.
 const PROGRESS_EVERY: usize = 1024;
 
@@ -88,6 +96,12 @@ pub(super) fn present(
     };
     let mut winner = best_unit(data.row(first), som.codebook_ref(), metric, missing[first]).0;
     let mut clear = Clearance::new(data, som, config.neighbourhood.kernel());
+    let dim = som.dim();
+    let mut lanes = (metric == VectorDistance::Euclidean
+        && data.missing_rows().is_empty()
+        && dim <= kernels::SMALL_DIM
+        && som.units() * dim < LANES_MAX_WORK)
+        .then(|| kernels::UnitLanes::new(som.codebook_mut(), dim));
     for (step, &i) in order.iter().enumerate() {
         let (t, total) = time(step);
         lr = config.learning_rate.value(t, total);
@@ -100,7 +114,11 @@ pub(super) fn present(
             steps: &steps,
         };
         let next = order.get(step + 1).map(|&j| (data.row(j), missing[j]));
-        if let Some(found) = update_and_search(som, &update, next, metric, &mut clear) {
+        let found = match lanes.as_mut() {
+            Some(lanes) => pull_and_search_lanes(lanes, &update, next.map(|(y, _)| y)),
+            None => update_and_search(som, &update, next, metric, &mut clear),
+        };
+        if let Some(found) = found {
             winner = found;
         }
         steps.clear();
@@ -108,7 +126,22 @@ pub(super) fn present(
             progress((step + 1) as u64);
         }
     }
+    if let Some(lanes) = lanes {
+        lanes.write_to(som.codebook_mut());
+    }
     (lr, sigma)
+}
+
+/// The pull and the next winner on a units-as-lanes codebook.
+fn pull_and_search_lanes(
+    lanes: &mut kernels::UnitLanes,
+    u: &Update,
+    next: Option<&[f32]>,
+) -> Option<usize> {
+    for &(a, b) in &u.steps.spans {
+        lanes.pull((a, b), &u.steps.steps[a..b], u.x);
+    }
+    next.map(|y| lanes.nearest(y).0)
 }
 
 /// One step's pull: every unit k moves by `steps.steps[k]` towards `x`.

@@ -25,7 +25,8 @@ use crate::neighbourhood::{gaussian, Kernel, Neighbourhood};
 pub(super) struct StepWeights {
     /// Per unit: its step, 0 outside the spans (and inside them where too small).
     pub steps: Vec<f32>,
-    /// Runs `first..end` of consecutive units that may have a step.
+    /// Disjoint runs `first..end` of consecutive units that may have a step (adjacent runs
+    /// merged).
     pub spans: Vec<(usize, usize)>,
     /// g(Δrow) by row offset.
     row_factor: Vec<f32>,
@@ -69,19 +70,20 @@ impl StepWeights {
         let r2 = reach * reach * (1.0 + 1e-12) + 1e-12;
         // A chord's doubled column offsets are at most 2·√r2: factors beyond are not read.
         let offsets = (2.0 * r2.sqrt()).floor() as usize + 1;
-        self.columns(grid, (rc, cc), sigma, separable, offsets);
         let row_reach = (reach / grid.row_height_sq().sqrt())
             .floor()
             .min(grid.rows() as f64);
+        let mut known = 0;
         if separable {
-            let rows = (row_reach as usize + 1).min(self.row_factor.len());
+            known = (row_reach as usize + 1).min(self.row_factor.len());
             axis_factors(
                 grid.row_height_sq(),
                 1.0,
                 sigma,
-                &mut self.row_factor[..rows],
+                &mut self.row_factor[..known],
             );
         }
+        self.columns(grid, (rc, cc), sigma, (separable, known), offsets);
         let shape = Shape {
             kernel,
             alpha: alpha as f32,
@@ -128,7 +130,11 @@ impl StepWeights {
                     inside,
                 };
                 row.steps(&shape, &mut self.steps[first + c0..first + c1]);
-                self.spans.push((first + c0, first + c1));
+                // A run that starts where the last one ends extends it (whole rows).
+                match self.spans.last_mut() {
+                    Some(last) if last.1 == first + c0 => last.1 = first + c1,
+                    _ => self.spans.push((first + c0, first + c1)),
+                }
             }
         }
     }
@@ -141,13 +147,13 @@ impl StepWeights {
     }
 
     /// The per-column offsets (and gaussian factors, for doubled offsets below `offsets`)
-    /// from column `cc` of row `rc`.
+    /// from column `cc` of row `rc`; the first `known` row factors are already set.
     fn columns(
         &mut self,
         grid: &Grid,
         (rc, cc): (usize, usize),
         sigma: f64,
-        separable: bool,
+        (separable, known): (bool, usize),
         offsets: usize,
     ) {
         let classes = if grid.topology() == Topology::Hexagonal && grid.rows() > 1 {
@@ -159,7 +165,16 @@ impl StepWeights {
             // Doubled offsets k: (k/2)²; only even ones occur on rectangular grids.
             let stride = if classes == 2 { 1 } else { 2 };
             let n = offsets.min(self.by_offset.len());
-            axis_factors_strided(1.0, 0.5, sigma, stride, &mut self.by_offset[..n]);
+            // Rows of height 1: the doubled offset 2k is k, whose factor the rows computed
+            // with the same operations (k·k·1 = (2k·½)²·1), so it is copied, not recomputed.
+            let mut from = 0;
+            if classes == 1 && grid.row_height_sq() == 1.0 {
+                from = (2 * known).min(n);
+                for k in (0..from).step_by(2) {
+                    self.by_offset[k] = self.row_factor[k / 2];
+                }
+            }
+            axis_factors_strided(1.0, 0.5, sigma, (from, stride), &mut self.by_offset[..n]);
         }
         for class in 0..classes {
             // A row of this class: the winner's own, or one next to it.
@@ -276,12 +291,19 @@ fn at_least(t: f64) -> f32 {
 /// `out[k]` = exp(−(k·unit)²·scale / (2σ²)) as f32, as the separable gaussian always
 /// computed it; 0 where below 2⁻⁶³, so that a product of two is 0 or normal.
 fn axis_factors(scale: f64, unit: f64, sigma: f64, out: &mut [f32]) {
-    axis_factors_strided(scale, unit, sigma, 1, out);
+    axis_factors_strided(scale, unit, sigma, (0, 1), out);
 }
 
-/// [`axis_factors`] for every `stride`-th `k` only (the others are left as they are).
-fn axis_factors_strided(scale: f64, unit: f64, sigma: f64, stride: usize, out: &mut [f32]) {
-    for (k, slot) in out.iter_mut().enumerate().step_by(stride) {
+/// [`axis_factors`] for `k` = `from`, `from + stride`, … only (the others are left as they
+/// are).
+fn axis_factors_strided(
+    scale: f64,
+    unit: f64,
+    sigma: f64,
+    (from, stride): (usize, usize),
+    out: &mut [f32],
+) {
+    for (k, slot) in out.iter_mut().enumerate().skip(from).step_by(stride) {
         let d = k as f64 * unit;
         let g = gaussian(d * d * scale / (2.0 * sigma * sigma)) as f32;
         *slot = if g < WEIGHT_FLOOR { 0.0 } else { g };
