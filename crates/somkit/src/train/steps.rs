@@ -36,6 +36,8 @@ pub(super) struct StepWeights {
     col_sq: [Vec<f64>; 2],
     /// g by doubled column offset.
     by_offset: Vec<f32>,
+    /// The grid's diameter (on a torus a scan of the units: found once, not per update).
+    diameter: f64,
 }
 
 impl StepWeights {
@@ -48,11 +50,13 @@ impl StepWeights {
             col_factor: [vec![0.0; grid.cols()], vec![0.0; grid.cols()]],
             col_sq: [vec![0.0; grid.cols()], vec![0.0; grid.cols()]],
             by_offset: vec![0.0; 2 * grid.cols() + 2],
+            diameter: grid.diameter(),
         }
     }
 
     /// Sets the steps of an update with learning rate `alpha` at radius `sigma` around
-    /// `winner`. The previous steps must have been [`StepWeights::clear`]ed.
+    /// `winner` on `grid` (the grid of [`StepWeights::new`]). The previous steps must have
+    /// been [`StepWeights::clear`]ed.
     pub(super) fn fill(
         &mut self,
         grid: &Grid,
@@ -61,9 +65,9 @@ impl StepWeights {
         alpha: f64,
         sigma: f64,
     ) {
-        debug_assert!(self.spans.is_empty());
+        debug_assert!(self.spans.is_empty() && self.steps.len() == grid.len());
         let kernel = neighbourhood.kernel();
-        let reach = reach(neighbourhood, alpha, sigma).min(grid.diameter());
+        let reach = reach(neighbourhood, alpha, sigma).min(self.diameter);
         let separable = matches!(kernel, Kernel::Gaussian | Kernel::MexicanHat);
         let (rc, cc) = grid.coords(winner);
         // The same slack as `Grid::for_each_within`: the exact edge is the kernel's.
