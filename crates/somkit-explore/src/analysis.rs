@@ -105,10 +105,25 @@ struct PaletteData {
 
 pub(crate) fn analyse(page: &Explorer) -> Result<Analysis> {
     let (som, data) = (page.som, page.data);
-    // One search serves the page's units, the quality and the combined error.
-    let matches = som.best_matches(data)?;
+    // The costly parts are independent: they run at the same time. One search serves the
+    // page's units, the quality and the combined error.
+    let (matches, (projected, (clustered, (ranks, product)))) = rayon::join(
+        || som.best_matches(data),
+        || {
+            rayon::join(
+                || projection(som, data),
+                || {
+                    rayon::join(
+                        || clusters(som, page.max_clusters, page.chosen_up_to),
+                        || (rank_measures(page), som.topographic_product()),
+                    )
+                },
+            )
+        },
+    );
+    let matches = matches?;
     let bmus = matches.bmus();
-    let (ward, clusters) = clusters(som, page.max_clusters, page.chosen_up_to)?;
+    let (ward, clusters) = clustered?;
     let chosen = clusters.k;
     let page_data = PageData {
         version: 1,
@@ -123,10 +138,10 @@ pub(crate) fn analyse(page: &Explorer) -> Result<Analysis> {
         codebook: quantise_by_feature(som.codebook(), som.dim()),
         labels: page.labels.map(labels),
         images: page.images.map(|shape| images(data, shape)),
-        projection: projection(som, data)?,
+        projection: projected?,
         ward,
         clusters,
-        measures: measures(page, &matches)?,
+        measures: measures(page, &matches, ranks, product)?,
         history: &page.history,
         palette: PaletteData {
             sequential: encode::u8s(palette::SEQUENTIAL.iter().flatten().copied()),
@@ -251,7 +266,14 @@ fn projection(som: &Som, data: &Samples) -> Result<ProjectionData> {
     })
 }
 
-fn measures(page: &Explorer, matches: &BestMatches) -> Result<Vec<Measure>> {
+/// The page's quality table, from the shared search, the rank measures and the
+/// topographic product.
+fn measures(
+    page: &Explorer,
+    matches: &BestMatches,
+    (trust, preservation, note): (somkit::Result<f64>, somkit::Result<f64>, String),
+    product: somkit::Result<f64>,
+) -> Result<Vec<Measure>> {
     let (som, data) = (page.som, page.data);
     let quality = som.quality_from(data, matches)?;
     let measure = |name, value: somkit::Result<f64>, note: String| match value {
@@ -266,7 +288,6 @@ fn measures(page: &Explorer, matches: &BestMatches) -> Result<Vec<Measure>> {
             note: e.to_string(),
         },
     };
-    let (trust, preservation, note) = rank_measures(page);
     Ok(vec![
         measure(
             "quantization error",
@@ -279,11 +300,7 @@ fn measures(page: &Explorer, matches: &BestMatches) -> Result<Vec<Measure>> {
             String::new(),
         ),
         measure("loss", Ok(quality.loss), "√Σ‖x − w_bmu‖²".into()),
-        measure(
-            "topographic product",
-            som.topographic_product(),
-            "0 is best".into(),
-        ),
+        measure("topographic product", product, "0 is best".into()),
         measure("trustworthiness", trust, note.clone()),
         measure("neighbourhood preservation", preservation, note),
         measure(
