@@ -66,6 +66,41 @@ impl BestTwo {
         }
     }
 
+    /// Offers unit `first + t` the score `score(products[t], terms[t])` for every t, in
+    /// order. A block of scores none of which is below the second-best score changes
+    /// nothing (nor does a NaN), so each block is first compared as a whole and offered one
+    /// by one only when one of its scores may enter: the same result as offering every
+    /// score, in far fewer branches (a map's scores rarely beat the best two found).
+    #[inline]
+    fn offer_all(
+        &mut self,
+        first: usize,
+        products: &[f32],
+        terms: &[f32],
+        score: impl Fn(f32, f32) -> f32,
+    ) {
+        const BLOCK: usize = 8;
+        let mut at = first;
+        let blocks = products.chunks_exact(BLOCK).zip(terms.chunks_exact(BLOCK));
+        for (p, t) in blocks {
+            let mut scores = [0f32; BLOCK];
+            for (s, (&p, &t)) in scores.iter_mut().zip(p.iter().zip(t)) {
+                *s = score(p, t);
+            }
+            let bound = self.second_score;
+            if scores.iter().fold(false, |any, &s| any | (s < bound)) {
+                for (j, &s) in scores.iter().enumerate() {
+                    self.offer((at + j) as u32, s);
+                }
+            }
+            at += BLOCK;
+        }
+        let rest = products.len() / BLOCK * BLOCK;
+        for (j, (&p, &t)) in products[rest..].iter().zip(&terms[rest..]).enumerate() {
+            self.offer((at + j) as u32, score(p, t));
+        }
+    }
+
     fn finish(mut self, units: usize) -> Self {
         if units == 1 {
             self.second = self.first;
@@ -247,13 +282,9 @@ fn search_gemm(data: &Samples, codebook: CodebookRef, metric: VectorDistance) ->
                 for (i, best) in out_block.iter_mut().enumerate() {
                     let row = &products[i * n..(i + 1) * n];
                     if cosine {
-                        for (t, (&p, &inv)) in row.iter().zip(terms).enumerate() {
-                            best.offer((start + t) as u32, -p * inv);
-                        }
+                        best.offer_all(start, row, terms, |p, inv| -p * inv);
                     } else {
-                        for (t, (&p, &w2)) in row.iter().zip(terms).enumerate() {
-                            best.offer((start + t) as u32, w2 - 2.0 * p);
-                        }
+                        best.offer_all(start, row, terms, |p, w2| w2 - 2.0 * p);
                     }
                 }
             }
@@ -380,6 +411,44 @@ mod tests {
                     assert_eq!(single.0, slow[i].0);
                 }
             }
+        }
+    }
+
+    /// Scores with many ties, NaN and infinities, so that the blocked scan is tested where
+    /// it could differ from offering every score.
+    fn awkward_score() -> impl proptest::strategy::Strategy<Value = f32> {
+        use proptest::prelude::*;
+        prop_oneof![
+            8 => (0i32..6).prop_map(|v| v as f32),
+            2 => -1e3f32..1e3,
+            1 => Just(f32::NAN),
+            1 => Just(f32::INFINITY),
+            1 => Just(f32::NEG_INFINITY),
+        ]
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn offering_in_blocks_is_offering_one_by_one(
+            scores in proptest::collection::vec(awkward_score(), 0..70),
+            first in 0usize..1000,
+            start in 0usize..3,
+        ) {
+            let terms = vec![0f32; scores.len()];
+            // A start that already holds two units, or one, or none.
+            let mut one_by_one = BestTwo::EMPTY;
+            for (k, &s) in [1.0f32, 2.0].iter().take(start).enumerate() {
+                one_by_one.offer(2000 + k as u32, s);
+            }
+            let mut blocked = one_by_one;
+            for (t, &s) in scores.iter().enumerate() {
+                one_by_one.offer((first + t) as u32, s);
+            }
+            blocked.offer_all(first, &scores, &terms, |p, t| p + t);
+            proptest::prop_assert_eq!(blocked.first, one_by_one.first);
+            proptest::prop_assert_eq!(blocked.second, one_by_one.second);
+            proptest::prop_assert_eq!(blocked.first_score.to_bits(), one_by_one.first_score.to_bits());
+            proptest::prop_assert_eq!(blocked.second_score.to_bits(), one_by_one.second_score.to_bits());
         }
     }
 
