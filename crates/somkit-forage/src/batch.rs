@@ -11,7 +11,7 @@
 //! row for row.
 
 use crate::error::Result;
-use crate::experiment::{run_rows, Experiment, ExperimentResult, MethodRow};
+use crate::experiment::{run_rows, Experiment, ExperimentResult, MethodRow, Prepared};
 use crate::layout::Layout;
 use crate::method::{Method, MethodConfig, MethodInputs};
 
@@ -62,10 +62,11 @@ impl Batch {
         seed: u64,
         config: &MethodConfig,
     ) -> Result<ExperimentResult> {
-        let config = experiment.configure(config);
-        config.check()?;
-        let layout = experiment.layout()?;
-        let cap = layout.generate(seed, 0)?.max_steps();
+        let Prepared {
+            config,
+            layout,
+            cap,
+        } = Prepared::new(experiment, config, seed)?;
         let key = |method: Method| RowKey {
             layout: Layout {
                 name: String::new(),

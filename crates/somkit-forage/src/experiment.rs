@@ -332,10 +332,11 @@ pub fn run_experiment(
     seed: u64,
     config: &MethodConfig,
 ) -> Result<ExperimentResult> {
-    let config = experiment.configure(config);
-    config.check()?;
-    let layout = experiment.layout()?;
-    let cap = layout.generate(seed, 0)?.max_steps();
+    let Prepared {
+        config,
+        layout,
+        cap,
+    } = Prepared::new(experiment, config, seed)?;
     let rows = run_rows(&layout, methods, runs, seed, &config, cap)?;
     Ok(ExperimentResult {
         experiment: experiment.name(),
@@ -345,6 +346,30 @@ pub fn run_experiment(
         cap,
         rows,
     })
+}
+
+/// What every run of an experiment shares: its configuration (set up for the experiment
+/// and checked), its layout and its step cap.
+pub(crate) struct Prepared {
+    pub config: MethodConfig,
+    pub layout: Layout,
+    pub cap: usize,
+}
+
+impl Prepared {
+    /// Sets `config` up for `experiment`, checks it, and reads the layout and the cap of
+    /// the first repetition drawn from `seed`.
+    pub(crate) fn new(experiment: &Experiment, config: &MethodConfig, seed: u64) -> Result<Self> {
+        let config = experiment.configure(config);
+        config.check()?;
+        let layout = experiment.layout()?;
+        let cap = layout.generate(seed, 0)?.max_steps();
+        Ok(Prepared {
+            config,
+            layout,
+            cap,
+        })
+    }
 }
 
 /// The rows of `methods` on repetitions 0..runs of `layout`, in parallel over repetitions,

@@ -1065,7 +1065,8 @@ pub(crate) fn pull_towards_observed(w: &mut [f32], x: &[f32], s: f32) {
 mod tests {
     use super::*;
 
-    fn wave(n: usize, f: f32) -> Vec<f32> {
+    /// `n` values of sin(i·f): smooth, signed test data with no two runs alike.
+    pub(super) fn wave(n: usize, f: f32) -> Vec<f32> {
         (0..n).map(|i| (i as f32 * f).sin()).collect()
     }
 

@@ -182,12 +182,9 @@ impl UnitLanes {
 
 #[cfg(test)]
 mod tests {
+    use super::super::tests::wave;
     use super::super::{available_isas, nearest_row, pull_units, with_isa};
     use super::*;
-
-    fn wave(n: usize, f: f32) -> Vec<f32> {
-        (0..n).map(|i| (i as f32 * f).sin()).collect()
-    }
 
     /// Pulls and searches on lanes against the row-major kernels, bit for bit, on every
     /// instruction set, with ties, zeros and weights near the floor.
