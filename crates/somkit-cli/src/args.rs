@@ -136,6 +136,8 @@ pub struct InputSpec {
     pub path: PathBuf,
     /// A file, or a stream read once.
     pub source: Source,
+    /// The format: from `--format`, else from the name.
+    pub format: Format,
     pub options: LoadOptions,
     /// IDX labels file, if any.
     pub label_file: Option<PathBuf>,
@@ -198,6 +200,7 @@ impl InputArgs {
         Ok(InputSpec {
             path: self.input.clone(),
             source,
+            format,
             options,
             label_file: self.label_file.clone(),
             missing: MissingPolicy::allowing(self.allow_missing),
@@ -236,7 +239,7 @@ impl InputSpec {
 
     /// Reads standard input or the pipe to its end, then its labels file, if any.
     fn read_stream(&self, labels: Option<&Path>) -> somkit_io::Result<Dataset> {
-        let format = self.options.forced_format().unwrap_or(Format::Csv);
+        let format = self.format;
         let data = if self.path == Path::new("-") {
             somkit_io::read(std::io::stdin().lock(), format, &self.options)
                 .map_err(|e| e.in_file("standard input"))?
@@ -249,18 +252,7 @@ impl InputSpec {
             return Ok(data);
         };
         let rows = self.options.idx_options().row_range().cloned();
-        let names = somkit_io::idx::load_labels(labels, rows)?;
-        if names.len() != data.rows() {
-            return Err(LoadError::new(LoadErrorKind::IdxCountMismatch {
-                images: data.rows(),
-                labels: names.len(),
-                images_file: self.path.clone(),
-            })
-            .in_file(labels));
-        }
-        data.with_labels(names).map_err(|e| {
-            LoadError::new(LoadErrorKind::InvalidOption(e.to_string())).in_file(labels)
-        })
+        somkit_io::idx::attach_labels(data, &self.path, labels, rows)
     }
 
     /// The loaded values as checked samples, under the `--allow-missing` policy.

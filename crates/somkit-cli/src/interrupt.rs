@@ -13,6 +13,10 @@
 //!   temporary file that is renamed when complete ([`crate::output::write_atomic`]), so each
 //!   file is either complete under its final name or absent, and no temporary file is left.
 //!
+//! Once the run has printed how it ended ([`ended`]), a signal exits with that run's code
+//! and prints nothing: under mpirun the other ranks' exit brings a SIGTERM that would
+//! otherwise add a second error line.
+//!
 //! An exit at once also removes the folders registered with [`discard_on_exit`]: the
 //! staging folder of a run that has not committed its results
 //! ([`crate::output::OutDir::begin`]), so the output folder is left as it was.
@@ -42,6 +46,8 @@ static WRITES: Mutex<Writes> = Mutex::new(Writes {
 });
 /// Folders to remove when a signal ends the process at once: (folder, only when empty).
 static DISCARD: Mutex<Vec<(PathBuf, bool)>> = Mutex::new(Vec::new());
+/// The exit code of a run that has already reported how it ended (-1: not yet).
+static ENDED: AtomicI32 = AtomicI32::new(-1);
 /// Signalled whenever a write finishes.
 static WRITE_DONE: Condvar = Condvar::new();
 
@@ -162,10 +168,23 @@ fn exit_now(signal: Signal) -> ! {
             std::fs::remove_dir_all(dir)
         };
     }
+    let ended = ENDED.load(Ordering::SeqCst);
+    if ended >= 0 {
+        // The run's own message has said how it ended: a signal now changes nothing.
+        std::process::exit(ended);
+    }
     eprintln!(
         "somkit: error: interrupted by {signal}: stopped at once; every file written so far is complete"
     );
     std::process::exit(i32::from(signal.exit_code()));
+}
+
+/// Says that the run has ended and reported its outcome, to exit with `code`: a signal
+/// from now on ends the process with that code and prints nothing more. Under mpirun this
+/// matters: when one rank exits with an error, mpirun sends SIGTERM to the others, which
+/// have already printed their own error line.
+pub fn ended(code: u8) {
+    ENDED.store(i32::from(code), Ordering::SeqCst);
 }
 
 /// Registers `dir` to be removed (with its content, or only when `only_empty` and it is

@@ -73,10 +73,12 @@ where
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("somkit: error: {e:#}");
-            match e.downcast_ref::<interrupt::Interrupted>() {
-                Some(stop) => ExitCode::from(stop.signal.exit_code()),
-                None => ExitCode::FAILURE,
-            }
+            let code = match e.downcast_ref::<interrupt::Interrupted>() {
+                Some(stop) => stop.signal.exit_code(),
+                None => 1,
+            };
+            interrupt::ended(code);
+            ExitCode::from(code)
         }
     }
 }

@@ -350,16 +350,38 @@ pub fn load_labelled(
         .in_file(labels));
     }
     let data = load(images, options)?;
-    let names = load_labels(labels, options.rows.clone())?;
-    let rows = data.rows();
-    let dim = data.dim();
-    Ok(Dataset::from_loader(
-        data.into_values(),
-        rows,
-        dim,
-        None,
-        Some(names),
-    ))
+    attach_labels(data, images, labels, options.rows.clone())
+}
+
+/// `data` (read from `images`: a file, a pipe or standard input) with the labels of the
+/// 1-D IDX file `labels` (rows `rows` of it, as for the data), refused with
+/// [`LoadErrorKind::IdxCountMismatch`] when the two counts differ.
+///
+/// ```
+/// let labels = std::env::temp_dir().join("somkit-io-attach-labels-example.idx");
+/// std::fs::write(&labels, [0u8, 0, 0x08, 1, 0, 0, 0, 2, 7, 3])?;
+/// let data = somkit_io::Dataset::new(vec![0.5, 1.0, 0.25, 0.0], 2, 2)?;
+/// let data = somkit_io::idx::attach_labels(data, "-".as_ref(), &labels, None)?;
+/// assert_eq!(data.labels().unwrap(), ["7", "3"]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn attach_labels(
+    data: Dataset,
+    images: &Path,
+    labels: &Path,
+    rows: Option<Range<usize>>,
+) -> Result<Dataset> {
+    let names = load_labels(labels, rows)?;
+    if names.len() != data.rows() {
+        return Err(LoadError::new(LoadErrorKind::IdxCountMismatch {
+            images: data.rows(),
+            labels: names.len(),
+            images_file: images.to_path_buf(),
+        })
+        .in_file(labels));
+    }
+    data.with_labels(names)
+        .map_err(|e| LoadError::new(LoadErrorKind::InvalidOption(e.to_string())).in_file(labels))
 }
 
 /// Opens `path` for reading, buffered.

@@ -323,7 +323,7 @@ pub fn enumerate(inst: &Instance, opts: &EnumerationOptions) -> Result<Enumerati
             queries: &queries,
         }
         .run(opts.parallel),
-        None => block_walk(k, n, q.clone(), binning, shift, &queries, opts),
+        None => block_walk(k, n, q, binning, shift, &queries, opts),
     };
     debug_assert_eq!(tally.count as u128, count);
     Ok(summarise(

@@ -31,6 +31,8 @@ pub fn run(make_plan: impl FnOnce() -> Result<TrainPlan>) -> Result<()> {
     let result = job(make_plan, &comm);
     if let Err(e) = &result {
         say(&format!("{e:#}"));
+        // The SIGTERM that mpirun sends once a rank has exited must not add a line.
+        crate::interrupt::ended(1);
     }
     // Every path through `job` ends here on every rank (failures no other rank could
     // hear of have aborted the job instead).

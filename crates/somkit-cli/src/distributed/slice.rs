@@ -18,12 +18,7 @@ pub fn count_rows(input: &InputSpec) -> Result<usize> {
             path.display()
         );
     }
-    let format = input
-        .options
-        .forced_format()
-        .or_else(|| Format::from_path(path))
-        .with_context(|| format!("cannot tell the format of {}", path.display()))?;
-    let rows = match format {
+    let rows = match input.format {
         Format::Npy => npy::read_header(path).map(|h| h.rows()),
         Format::Idx => idx::read_header(path).map(|h| h.rows()),
         Format::Csv => csv::count_rows(path, input.options.csv_options()),
